@@ -1,0 +1,34 @@
+#pragma once
+// Cell-list neighbour search: points binned into cells of edge ≥ the largest query radius
+// (counting sort, stable, so each cell lists its points in ascending index), and a query scans
+// the cells within ceil(radius / cell) of the point's own.
+#include <optional>
+
+#include "cell_grid.hpp"
+#include "neighbour_search.hpp"
+
+namespace sph::engine {
+
+template <int D>
+class CellListSearch final : public NeighbourSearch<D> {
+ public:
+  void build(std::span<const Vec<D>> points, double max_radius) override;
+  void neighbours(std::size_t i, double radius, std::vector<std::uint32_t>& out) const override;
+  // The grid the points were binned on (bounding box of the points, padded by one cell).
+  const CellGrid<D>& grid() const { return *grid_; }
+
+ private:
+  std::span<const Vec<D>> points_;
+  std::optional<CellGrid<D>> grid_;
+  std::vector<std::uint32_t> cell_start_;  // points of cell c: sorted_[cell_start_[c] .. cell_start_[c+1])
+  std::vector<std::uint32_t> sorted_;
+};
+
+// The bounding box of `points`, padded by `pad` on every side (a unit box for no points).
+template <int D>
+std::pair<Vec<D>, Vec<D>> bounding_box(std::span<const Vec<D>> points, double pad);
+
+extern template class CellListSearch<2>;
+extern template class CellListSearch<3>;
+
+}  // namespace sph::engine

@@ -1,0 +1,107 @@
+#include "commands.hpp"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <iostream>
+#include <toml++/toml.h>
+
+#include "engine/simulation.hpp"
+#include "scenarios/runner.hpp"
+
+namespace sph::cli {
+
+using scenarios::BadInput;
+
+int guarded(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const BadInput& e) {
+    std::cerr << "sphdrop: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sphdrop: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int list_scenes(std::ostream& out) {
+  for (const auto& s : scenarios::scene_registry()) {
+    const auto info = s->info();
+    std::string dims;
+    for (int d : info.dims) dims += (dims.empty() ? "" : ",") + std::to_string(d) + "D";
+    out << fmt::format("{:<14} {:<6} {}\n", info.name, dims, info.description);
+  }
+  return 0;
+}
+
+namespace {
+void apply_config(const std::string& path, scenarios::ParamSet& params) {
+  toml::table table;
+  try {
+    table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw BadInput(fmt::format("--config {}: {} (line {})", path, e.description(), e.source().begin.line));
+  }
+  for (const auto& [key, node] : table) {
+    std::string value;
+    if (auto s = node.value<std::string>(); s && node.is_string()) value = *s;
+    else if (node.is_integer()) value = std::to_string(*node.value<std::int64_t>());
+    else if (node.is_floating_point()) value = fmt::format("{:.17g}", *node.value<double>());
+    else if (node.is_boolean()) value = *node.value<bool>() ? "true" : "false";
+    else throw BadInput(fmt::format("--config {}: parameter {} must be a number, string or boolean", path, key.str()));
+    params.set(key.str(), value);
+  }
+}
+}  // namespace
+
+SceneRequest resolve_request(const CommonOptions& options) {
+  const scenarios::Scene* scene = scenarios::find_scene(options.scene);
+  if (!scene) {
+    std::string names;
+    for (const auto& s : scenarios::scene_registry()) names += (names.empty() ? "" : ", ") + s->info().name;
+    throw BadInput(fmt::format("unknown scene '{}' (scenes: {})", options.scene, names));
+  }
+  const auto info = scene->info();
+  const int dim = options.dim ? options.dim : scene->default_dim();
+  if (std::find(info.dims.begin(), info.dims.end(), dim) == info.dims.end())
+    throw BadInput(fmt::format("scene {} does not support --dim {}", info.name, dim));
+  SceneRequest request{scene, dim, scene->parameters(dim)};
+  if (!options.config.empty()) apply_config(options.config, request.params);
+  for (const auto& a : options.assignments) {
+    const auto [key, value] = scenarios::split_assignment(a);
+    request.params.set(key, value);
+  }
+  return request;
+}
+
+int print_graph(const CommonOptions& options, std::ostream& out) {
+  SceneRequest request = resolve_request(options);
+  // The graph depends on the model alone: skip the drop's relaxation to print it at once.
+  if (request.params.has("relax_time")) request.params.set("relax_time", "0");
+  auto print = [&](const auto& setup) {
+    using Setup = std::decay_t<decltype(setup)>;
+    constexpr int D = decltype(Setup::particles)::dimension;
+    const engine::Simulation<D> sim(engine::Particles<D>{}, setup.model);
+    for (const auto& name : sim.graph().node_names()) out << "node: " << name << "\n";
+    for (const auto& [from, to] : sim.graph().edges()) out << "edge: " << from << " -> " << to << "\n";
+  };
+  if (request.dim == 2) print(request.scene->build2(request.params));
+  else print(request.scene->build3(request.params));
+  return 0;
+}
+
+int run_command(const CommonOptions& options) {
+  SceneRequest request = resolve_request(options);
+  scenarios::RunOptions run;
+  run.out = options.out.empty() ? "out/" + options.scene : options.out;
+  run.force = options.force;
+  run.quiet = options.quiet;
+  run.threads = options.threads;
+  run.dim = request.dim;
+  if (options.quiet) spdlog::set_level(spdlog::level::warn);
+  return scenarios::run_scene(*request.scene, request.params, run).exit_code;
+}
+
+}  // namespace sph::cli

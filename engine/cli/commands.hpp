@@ -1,0 +1,41 @@
+#pragma once
+// The commands behind the CLI's subcommands.
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "scenarios/parameters.hpp"
+#include "scenarios/scene.hpp"
+
+namespace sph::cli {
+
+struct CommonOptions {
+  std::string log_level = "info";
+  int threads = 0;
+  int dim = 0;  // 0: the scene's default
+  std::vector<std::string> assignments;
+  std::string config;
+  std::string out;
+  std::string scene;
+  bool quiet = false;
+  bool force = false;
+};
+
+// Runs a command, mapping errors to exit codes: BadInput → 2 (one line on stderr), anything
+// else → 1.
+int guarded(const std::function<int()>& command);
+
+int list_scenes(std::ostream& out);
+int print_graph(const CommonOptions& options, std::ostream& out);
+int run_command(const CommonOptions& options);
+
+// The scene, its dimension and its parameters from --dim, --config and --set.
+struct SceneRequest {
+  const scenarios::Scene* scene;
+  int dim;
+  scenarios::ParamSet params;
+};
+SceneRequest resolve_request(const CommonOptions& options);
+
+}  // namespace sph::cli

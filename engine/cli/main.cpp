@@ -1,0 +1,61 @@
+// sphdrop's command line: a thin layer over the engine and the scenes. INTERFACE.md is the
+// contract; exit codes: 0 success, 2 bad input, 3 numerical failure, 1 anything else.
+#include <CLI/CLI.hpp>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "sphdrop_version.hpp"
+
+using namespace sph;
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("sphdrop"));
+  spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+
+  CLI::App app{"sphdrop: SPH simulation of a water drop hitting a superhydrophobic wall"};
+  app.require_subcommand(0, 1);
+  cli::CommonOptions common;
+  app.set_version_flag("--version", std::string("sphdrop ") + sph::version);
+  app.add_option("--log-level", common.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--threads", common.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+
+  auto add_scene_options = [&](CLI::App* sub) {
+    sub->add_option("--dim", common.dim, "2 or 3 (default: the scene's)")->check(CLI::IsMember({2, 3}));
+    sub->add_option("--set", common.assignments, "KEY=VALUE, repeatable (SI units)");
+    sub->add_option("--config", common.config, "a TOML file of parameters; --set overrides it");
+    sub->add_option("--out", common.out, "output folder (default out/SCENE)");
+    sub->add_flag("--quiet", common.quiet, "no progress and no stage table");
+    sub->add_flag("--force", common.force, "overwrite an existing output folder");
+  };
+
+  auto* scenes = app.add_subcommand("scenes", "list the named scenes");
+  auto* graph = app.add_subcommand("graph", "print the stage graph a scene would run");
+  graph->add_option("scene", common.scene, "scene name")->required();
+  add_scene_options(graph);
+  auto* run = app.add_subcommand("run", "run one scene and write its outputs");
+  run->add_option("scene", common.scene, "scene name")->required();
+  add_scene_options(run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(common.log_level));
+  const int threads = common.threads > 0 ? common.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  common.threads = threads;
+
+  if (app.got_subcommand(scenes)) return cli::guarded([&] { return cli::list_scenes(std::cout); });
+  if (app.got_subcommand(graph)) return cli::guarded([&] { return cli::print_graph(common, std::cout); });
+  if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
+  std::cout << app.help();
+  return 0;
+}

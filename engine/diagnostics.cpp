@@ -1,0 +1,111 @@
+#include "diagnostics.hpp"
+
+#include <cstring>
+
+#include "kernels/cubic_spline.hpp"
+#include "parallel.hpp"
+#include "stages/equation_of_state.hpp"
+
+namespace sph::engine {
+
+namespace {
+template <int D, class Body>
+double sum_over(std::size_t n, Body&& body) {
+  return reduce_blocks(n, 0.0, [&](IndexRange r) {
+    double s = 0.0;
+    for (std::size_t i = r.begin; i < r.end; ++i) s += body(i);
+    return s;
+  }, [](double a, double b) { return a + b; });
+}
+
+template <int D, class Body>
+Vec<D> vector_sum_over(std::size_t n, Body&& body) {
+  return reduce_blocks(n, Vec<D>(Vec<D>::Zero()), [&](IndexRange r) {
+    Vec<D> s = Vec<D>::Zero();
+    for (std::size_t i = r.begin; i < r.end; ++i) s += body(i);
+    return s;
+  }, [](const Vec<D>& a, const Vec<D>& b) { return Vec<D>(a + b); });
+}
+}  // namespace
+
+template <int D>
+Energy energy(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const Model& m = sim.model();
+  const Tait eos(m.rho0, m.c0, m.gamma);
+  const std::size_t n = p.size();
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  Energy e;
+  e.kinetic = sum_over<D>(n, [&](std::size_t i) {
+    return fluid(i) ? 0.5 * p.mass[i] * p.velocity[i].squaredNorm() : 0.0;
+  });
+  e.internal = sum_over<D>(n, [&](std::size_t i) {
+    return fluid(i) ? p.mass[i] * eos.internal_energy(p.density[i]) : 0.0;
+  });
+  e.gravity = sum_over<D>(n, [&](std::size_t i) {
+    return fluid(i) ? p.mass[i] * m.gravity * p.position[i][D - 1] : 0.0;
+  });
+  if (m.cohesion) {
+    const kernels::CubicSpline<D> W(m.tension_h);
+    const double support2 = W.support() * W.support();
+    const auto& list = sim.neighbours();
+    e.cohesion = sum_over<D>(n, [&](std::size_t i) {
+      if (!fluid(i)) return 0.0;
+      double s = 0.0;
+      for (std::uint32_t j : list.of(i, Segment::FluidWide)) {
+        const double r2 = (p.position[i] - p.position[j]).squaredNorm();
+        if (r2 < support2) s += p.mass[j] * W.W(std::sqrt(r2));
+      }
+      return -m.cohesion_k * p.mass[i] * s;
+    });
+  }
+  return e;
+}
+
+template <int D>
+Vec<D> fluid_momentum(const Particles<D>& p) {
+  return vector_sum_over<D>(p.size(), [&](std::size_t i) -> Vec<D> {
+    return p.kind[i] == Kind::Fluid ? Vec<D>(p.mass[i] * p.velocity[i]) : Vec<D>(Vec<D>::Zero());
+  });
+}
+
+template <int D>
+double fluid_mass(const Particles<D>& p) {
+  return sum_over<D>(p.size(), [&](std::size_t i) { return p.kind[i] == Kind::Fluid ? p.mass[i] : 0.0; });
+}
+
+template <int D>
+Vec<D> fluid_centre_of_mass(const Particles<D>& p) {
+  const Vec<D> moment = vector_sum_over<D>(p.size(), [&](std::size_t i) -> Vec<D> {
+    return p.kind[i] == Kind::Fluid ? Vec<D>(p.mass[i] * p.position[i]) : Vec<D>(Vec<D>::Zero());
+  });
+  return moment / fluid_mass(p);
+}
+
+template <int D>
+std::uint64_t checksum(const Particles<D>& p) {
+  std::vector<std::size_t> by_id(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  std::uint64_t hash = 14695981039346656037ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t b = 0; b < bytes; ++b) hash = (hash ^ c[b]) * 1099511628211ull;
+  };
+  for (std::size_t i : by_id) {
+    mix(p.position[i].data(), sizeof(double) * D);
+    mix(p.velocity[i].data(), sizeof(double) * D);
+    mix(&p.density[i], sizeof(double));
+  }
+  return hash;
+}
+
+#define SPH_INSTANTIATE(D)                                       \
+  template Energy energy<D>(const Simulation<D>&);               \
+  template Vec<D> fluid_momentum<D>(const Particles<D>&);        \
+  template Vec<D> fluid_centre_of_mass<D>(const Particles<D>&);  \
+  template double fluid_mass<D>(const Particles<D>&);            \
+  template std::uint64_t checksum<D>(const Particles<D>&);
+SPH_INSTANTIATE(2)
+SPH_INSTANTIATE(3)
+
+}  // namespace sph::engine

@@ -1,0 +1,33 @@
+#pragma once
+// Whole-system measurements: energies, momentum, centre of mass and the state checksum. Sums go
+// through reduce_blocks, so they are the same whatever the thread count.
+#include <cstdint>
+
+#include "simulation.hpp"
+
+namespace sph::engine {
+
+struct Energy {
+  double kinetic = 0.0;   // Σ ½ m v²
+  double internal = 0.0;  // Σ m e(ρ), Tait: de/dρ = p/ρ² (J)
+  double cohesion = 0.0;  // pair potential −k Σ_i Σ_{j≠i} m_i m_j W̃_ij, whose gradient is the cohesion force
+  double gravity = 0.0;   // Σ m g z
+  double total() const { return kinetic + internal + cohesion + gravity; }
+};
+
+template <int D>
+Energy energy(const Simulation<D>& sim);
+
+template <int D>
+Vec<D> fluid_momentum(const Particles<D>& p);
+template <int D>
+Vec<D> fluid_centre_of_mass(const Particles<D>& p);
+template <int D>
+double fluid_mass(const Particles<D>& p);
+
+// FNV-1a over position, velocity and density of every particle, in id order: equal states give
+// equal checksums whatever the sort order or thread count.
+template <int D>
+std::uint64_t checksum(const Particles<D>& p);
+
+}  // namespace sph::engine

@@ -1,0 +1,86 @@
+#pragma once
+// What the engine integrates: the physics of MODEL.md and the numerics chosen for it, as plain
+// values. Scenes (scenarios/) fill it in from user parameters; the engine never reads strings.
+#include <limits>
+
+#include "kernels/kernel_kind.hpp"
+#include "neighbour_search.hpp"
+#include "vec.hpp"
+
+namespace sph::engine {
+
+enum class Integrator { Verlet, KickDriftKick };
+enum class WallDrag { Implicit, Explicit };
+// Cohesion through p̃/ρ̃² with ρ̃ summed (general), or through the exact cancellation
+// p̃/ρ̃² = −k (MODEL.md fact 1), which needs no ρ̃.
+enum class CohesionForm { Cancelled, General };
+enum class EscapePolicy { Stop, Remove };
+
+struct Model {
+  // Resolution (m).
+  double dx = 0.0;
+  double h = 0.0;  // smoothing length of the pressure kernel
+  kernels::KernelKind pressure_kernel = kernels::KernelKind::QuinticMod;
+
+  // Fluid: Tait equation of state (eq. 4) and Morris viscosity (eq. 3).
+  double rho0 = 1000.0;  // kg/m³
+  double c0 = 20.0;      // m/s
+  double gamma = 7.0;
+  double nu = 1e-6;      // m²/s
+  double eta2_factor = 0.01;  // η² = 0.01 h² (MODEL.md fact 4)
+
+  // Cohesion (eq. 5, 6): p̃ = −k ρ̃² on a cubic B-spline of smoothing length h̃.
+  bool cohesion = false;
+  double cohesion_k = 0.0;        // m⁵/(kg·s²)
+  double tension_h = 0.0;         // h̃ = tension_h_factor · h
+  double sigma_for_time_step = 0.0;  // N/m, for the capillary limit only
+  CohesionForm cohesion_form = CohesionForm::Cancelled;
+  bool tension_diagnostics = false;  // compute ρ̃ even when the force does not need it
+
+  // Wall (dynamic boundary condition) with its own viscosity ν' (MODEL.md fact 5).
+  bool wall = false;
+  double wall_viscosity = 0.0;    // m²/s; scenes may change it between steps
+  WallDrag wall_drag = WallDrag::Implicit;
+
+  // Optional fluid–wall attraction (the paper's Fig. 6): a = 2 k_a Σ_wall m_j ∇W_a(r; h).
+  bool adhesion = false;
+  double adhesion_k = 0.0;        // m⁵/(kg·s²)
+
+  double gravity = 0.0;           // m/s², along −e_{D−1}
+
+  // Uniform velocity damping v ← v e^{−ζΔt} (1/s), for relaxing a drop before a run; 0 = none.
+  double damping_rate = 0.0;
+
+  // Time integration and step control (MODEL.md fact 5 and "Time integration").
+  Integrator integrator = Integrator::KickDriftKick;
+  int verlet_corrector_every = 40;
+  double cfl = 0.2;               // acoustic: Δt ≤ cfl · h / (c0 + |v|max)
+  double viscous_factor = 0.125;  // Δt ≤ 0.125 h² / ν
+  double force_factor = 0.25;     // Δt ≤ 0.25 √(h / |a|max)
+  double capillary_factor = 0.25; // Δt ≤ 0.25 √(ρ h³ / (2π σ))
+  double fixed_dt = 0.0;          // > 0: use this Δt instead of the limits
+  double dt_floor = 0.0;          // a Δt below this stops the run (s)
+
+  // Neighbour search: lists built with radius (support + skin), rebuilt when any particle has
+  // moved more than skin/2 since the last build.
+  SearchKind search = SearchKind::CellList;
+  double skin = 0.0;              // m
+
+  // The domain: a particle leaving it stops the run or is removed, as the scene chooses.
+  double domain_lo[3] = {0, 0, 0}, domain_hi[3] = {0, 0, 0};
+  EscapePolicy escape = EscapePolicy::Stop;
+
+  double eta2() const { return eta2_factor * h * h; }
+  double tait_b() const { return c0 * c0 * rho0 / gamma; }
+  double narrow_support() const;  // pressure kernel support
+  double wide_support() const { return cohesion ? 2.0 * tension_h : 0.0; }
+  bool needs_tension_density() const {
+    return cohesion && (cohesion_form == CohesionForm::General || tension_diagnostics);
+  }
+};
+
+inline double Model::narrow_support() const {
+  return kernels::with_kernel<3>(pressure_kernel, h, [](auto k) { return k.support(); });
+}
+
+}  // namespace sph::engine

@@ -1,0 +1,78 @@
+#include "neighbour_list.hpp"
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace sph::engine {
+
+namespace {
+constexpr std::size_t block_size = 256;  // particles per build block
+
+struct Block {
+  std::vector<NeighbourList::Row> rows;  // offsets local to the block
+  std::vector<std::uint32_t> index;
+};
+}  // namespace
+
+template <int D>
+void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,
+                          std::span<const Kind> kind, double narrow_radius, double wide_radius,
+                          NeighbourList& out) {
+  const std::size_t n = x.size();
+  const double query_radius = std::max(narrow_radius, wide_radius);
+  const double narrow2 = narrow_radius * narrow_radius;
+  const std::size_t blocks = (n + block_size - 1) / block_size;
+  std::vector<Block> local(blocks);
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> scratch;
+
+  // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
+  // the points, not on which thread builds it).
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    auto& found = scratch.local();
+    Block& blk = local[b];
+    const std::size_t first = b * block_size, last = std::min(n, first + block_size);
+    blk.rows.resize(last - first);
+    for (std::size_t i = first; i < last; ++i) {
+      auto& row = blk.rows[i - first];
+      row.begin = row.fluid_begin = row.wide_begin = row.end = blk.index.size();
+      if (kind[i] == Kind::Removed) continue;
+      found.clear();
+      search.neighbours(i, query_radius, found);
+      auto near = [&](std::uint32_t j) { return (x[i] - x[j]).squaredNorm() < narrow2; };
+      if (kind[i] == Kind::Fluid)
+        for (std::uint32_t j : found)
+          if (kind[j] == Kind::Wall && near(j)) blk.index.push_back(j);
+      row.fluid_begin = blk.index.size();
+      for (std::uint32_t j : found)
+        if (kind[j] == Kind::Fluid && near(j)) blk.index.push_back(j);
+      row.wide_begin = blk.index.size();
+      if (kind[i] == Kind::Fluid && wide_radius > narrow_radius)
+        for (std::uint32_t j : found)
+          if (kind[j] == Kind::Fluid && !near(j)) blk.index.push_back(j);
+      row.end = blk.index.size();
+    }
+  });
+
+  // Pass 2: scan block sizes to global offsets. Pass 3: copy blocks into place.
+  std::vector<std::uint64_t> block_offset(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) block_offset[b + 1] = block_offset[b] + local[b].index.size();
+  out.rows.resize(n);
+  out.index.resize(block_offset[blocks]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::uint64_t base = block_offset[b];
+    std::copy(local[b].index.begin(), local[b].index.end(), out.index.begin() + static_cast<std::ptrdiff_t>(base));
+    for (std::size_t k = 0; k < local[b].rows.size(); ++k) {
+      auto r = local[b].rows[k];
+      out.rows[b * block_size + k] = {r.begin + base, r.fluid_begin + base, r.wide_begin + base, r.end + base};
+    }
+  });
+}
+
+template void build_neighbour_list(const NeighbourSearch<2>&, std::span<const Vec<2>>,
+                                   std::span<const Kind>, double, double, NeighbourList&);
+template void build_neighbour_list(const NeighbourSearch<3>&, std::span<const Vec<3>>,
+                                   std::span<const Kind>, double, double, NeighbourList&);
+
+}  // namespace sph::engine

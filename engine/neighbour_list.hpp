@@ -1,0 +1,56 @@
+#pragma once
+// Neighbour lists in compressed-sparse-row form, serving both cut-offs of the model from one
+// rebuild. Each particle's entries are grouped so every pairwise stage reads one contiguous
+// segment and never tests a neighbour's kind:
+//
+//   fluid i:  [ wall j, r < narrow ) [ fluid j, r < narrow ) [ fluid j, narrow ≤ r < wide )
+//   wall  i:                         [ fluid j, r < narrow )
+//
+// Wall–wall pairs are absent: wall particles do not move, so they add nothing to each other's
+// density rate, and cohesion (the wide cut-off) acts between fluid particles only (MODEL.md fact 2).
+// The radii include the skin; stages still test the kernel support.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "neighbour_search.hpp"
+#include "particles.hpp"
+
+namespace sph::engine {
+
+enum class Segment {
+  WallNear,   // wall neighbours within the narrow radius (pressure, wall drag, adhesion)
+  FluidNear,  // fluid neighbours within the narrow radius (continuity, pressure, viscosity)
+  Near,       // both of the above
+  FluidWide,  // fluid neighbours within the wide radius (cohesion, tension density); fluid rows only
+};
+
+struct NeighbourList {
+  struct Row {
+    std::uint64_t begin, fluid_begin, wide_begin, end;
+  };
+  std::vector<Row> rows;
+  std::vector<std::uint32_t> index;
+
+  std::span<const std::uint32_t> of(std::size_t i, Segment s) const {
+    const Row& r = rows[i];
+    switch (s) {
+      case Segment::WallNear: return {index.data() + r.begin, index.data() + r.fluid_begin};
+      case Segment::FluidNear: return {index.data() + r.fluid_begin, index.data() + r.wide_begin};
+      case Segment::Near: return {index.data() + r.begin, index.data() + r.wide_begin};
+      case Segment::FluidWide: break;
+    }
+    return {index.data() + r.fluid_begin, index.data() + r.end};
+  }
+  std::size_t size() const { return rows.size(); }
+  std::size_t entries() const { return index.size(); }
+};
+
+// Builds `out` from `search` (already built over `x`): narrow_radius serves the pressure kernel,
+// wide_radius (≥ narrow_radius, or 0 for none) the cohesion kernel.
+template <int D>
+void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,
+                          std::span<const Kind> kind, double narrow_radius, double wide_radius,
+                          NeighbourList& out);
+
+}  // namespace sph::engine

@@ -1,0 +1,26 @@
+#pragma once
+// Pair evaluators: one pair's coefficient from (r², F = dW/dr / r, particle properties), no
+// loop inside. The stages multiply them by x_ij or v_ij and sum over neighbours.
+namespace sph::engine {
+
+// Momentum, pressure part (eq. 2 / eq. 6 first term): the coefficient of x_ij in
+// −m_j (p_i/ρ_i² + p_j/ρ_j²) ∇_i W_ij, with ∇_i W_ij = F x_ij.
+inline double pressure_term(double mass_j, double p_over_rho2_i, double p_over_rho2_j, double F) {
+  return -mass_j * (p_over_rho2_i + p_over_rho2_j) * F;
+}
+
+// Morris et al. (1997) laminar viscosity (eq. 3): the coefficient of v_ij in
+// m_j 4ν (x_ij · ∇_i W_ij) / ((ρ_i + ρ_j)(r² + η²)), with x_ij · ∇_i W_ij = F r².
+// F < 0, so the coefficient is ≤ 0: it damps the relative velocity.
+inline double morris_viscosity_term(double mass_j, double nu, double F, double r2, double rho_i,
+                                    double rho_j, double eta2) {
+  return 4.0 * mass_j * nu * F * r2 / ((rho_i + rho_j) * (r2 + eta2));
+}
+
+// Van der Waals cohesion (eq. 6 second term) with p̃/ρ̃² = −k (MODEL.md fact 1): the coefficient
+// of x_ij in 2k m_j ∇_i W̃_ij. F̃ < 0, so it pulls i towards j.
+inline double cohesion_term(double mass_j, double k, double F_tension) {
+  return 2.0 * k * mass_j * F_tension;
+}
+
+}  // namespace sph::engine

@@ -1,0 +1,282 @@
+#include "simulation.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <limits>
+
+#include "parallel.hpp"
+#include "stages/adhesion.hpp"
+#include "stages/cohesion.hpp"
+#include "stages/continuity.hpp"
+#include "stages/damping.hpp"
+#include "stages/equation_of_state.hpp"
+#include "stages/fluid_forces.hpp"
+#include "stages/gravity.hpp"
+#include "stages/guards.hpp"
+#include "stages/integrate.hpp"
+#include "stages/tension_density.hpp"
+#include "stages/wall_forces.hpp"
+
+namespace sph::engine {
+
+template <int D>
+void Derivatives<D>::resize(std::size_t n) {
+  density_rate.assign(n, 0.0);
+  drag_rate.assign(n, 0.0);
+  for (auto* v : {&fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
+                  &adhesion_acceleration, &acceleration})
+    v->assign(n, Vec<D>::Zero());
+}
+
+template <int D>
+Simulation<D>::Simulation(Particles<D> particles, const Model& model)
+    : particles_(std::move(particles)), model_(model),
+      rebuild_({model.narrow_support(), model.wide_support(), model.skin, model.search}) {
+  derivatives_.resize(particles_.size());
+  rebuild_.update(particles_, list_, true);  // probes may read the list before the first step
+  force_rebuild_ = false;
+  build_graph();
+}
+
+template <int D>
+Simulation<D>::~Simulation() = default;
+
+template <int D>
+void Simulation<D>::step() {
+  if (nan_step_ != 0 && steps_ + 1 == nan_step_ && particles_.size() > 0)
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (particles_.id[i] == 0) particles_.velocity[i][0] = std::numeric_limits<double>::quiet_NaN();
+  graph_.run();
+  ++steps_;
+}
+
+template <int D>
+std::string Simulation<D>::describe(std::size_t i) const {
+  const char* kinds[] = {"fluid", "wall", "removed"};
+  std::string where;
+  for (int d = 0; d < D; ++d) where += fmt::format("{}{:.6g}", d ? ", " : "", particles_.position[i][d]);
+  return fmt::format("particle {} ({}) at ({}) m", particles_.id[i],
+                     kinds[static_cast<int>(particles_.kind[i])], where);
+}
+
+template <int D>
+void Simulation<D>::check_finite(const char* stage, const char* field, std::span<const double> values,
+                                 int width) const {
+  const std::size_t n = values.size() / static_cast<std::size_t>(width);
+  const std::size_t bad = reduce_blocks(
+      n, no_particle, [&](IndexRange r) { return first_non_finite(r, values, width); },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
+  if (bad != no_particle)
+    throw NumericalFailure(fmt::format("non-finite {} after stage {} at step {} (t = {:.6g} s): {}",
+                                       field, stage, steps_ + 1, time_, describe(bad)));
+}
+
+template <int D>
+void Simulation<D>::check_domain(const char* stage) {
+  auto outside = [&](IndexRange r) {
+    return first_outside<D>(r, particles_.kind, particles_.position, model_.domain_lo, model_.domain_hi);
+  };
+  auto first = [](std::size_t a, std::size_t b) { return std::min(a, b); };
+  std::size_t bad = reduce_blocks(particles_.size(), no_particle, outside, first);
+  if (bad == no_particle) return;
+  if (model_.escape == EscapePolicy::Stop)
+    throw NumericalFailure(fmt::format("a particle left the domain in stage {} at step {} (t = {:.6g} s): {}",
+                                       stage, steps_ + 1, time_, describe(bad)));
+  for (; bad != no_particle; bad = outside({bad + 1, particles_.size()})) {
+    particles_.kind[bad] = Kind::Removed;
+    particles_.velocity[bad].setZero();
+    particles_.velocity_previous[bad].setZero();
+    ++removed_;
+  }
+  force_rebuild_ = true;
+}
+
+template <int D>
+void Simulation<D>::build_graph() {
+  using NodeId = TaskGraph::NodeId;
+  const std::size_t n = particles_.size();
+  const Tait eos(model_.rho0, model_.c0, model_.gamma);
+  const double wall_floor = model_.rho0;
+  const bool kdk = model_.integrator == Integrator::KickDriftKick;
+  auto doubles = [](auto& v) { return as_doubles<D>(std::span<const Vec<D>>(v)); };
+
+  kernels::with_kernel<D>(model_.pressure_kernel, model_.h, [&](auto W) {
+    const kernels::CubicSpline<D> W_tension(model_.tension_h > 0 ? model_.tension_h : model_.h);
+    const kernels::CubicSpline<D> W_adhesion(model_.h);
+
+    std::vector<NodeId> start;
+    if (kdk) {
+      start.push_back(graph_.add("kdk_open", [=, this] {
+        const double dt = last_step_.dt;
+        for_blocks(n, [&](IndexRange r) {
+          kdk_open<D>(r, dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
+                      particles_.position, particles_.velocity);
+        });
+        time_ += dt;
+        check_finite("kdk_open", "position", doubles(particles_.position), D);
+        check_domain("kdk_open");
+      }));
+    }
+    const NodeId neighbours = graph_.add("neighbours", [=, this] {
+      if (rebuild_.update(particles_, list_, force_rebuild_)) force_rebuild_ = false;
+    }, start);
+
+    const NodeId density_rate = graph_.add("continuity", [=, this] {
+      for_blocks(n, [&](IndexRange r) {
+        continuity<D>(r, list_, W, particles_.position, particles_.velocity, particles_.mass, derivatives_.density_rate);
+      });
+      check_finite("continuity", "density rate", derivatives_.density_rate, 1);
+    }, {neighbours});
+
+    // Kick-drift-kick drifts the density before the pressure is evaluated (stages/integrate.hpp).
+    NodeId density_ready = neighbours;
+    if (kdk) {
+      density_ready = graph_.add("density_update", [=, this] {
+        const double dt = last_step_.dt;
+        for_blocks(n, [&](IndexRange r) {
+          kdk_density(r, dt, wall_floor, particles_.kind, derivatives_.density_rate, particles_.density);
+        });
+        check_finite("density_update", "density", particles_.density, 1);
+      }, {density_rate});
+    }
+
+    const NodeId pressure = graph_.add("equation_of_state", [=, this] {
+      for_blocks(n, [&](IndexRange r) { equation_of_state(r, eos, particles_.density, particles_.pressure); });
+      check_finite("equation_of_state", "pressure", particles_.pressure, 1);
+    }, {density_ready});
+
+    std::vector<NodeId> readers{density_rate};  // every node reading the state, before it moves
+    std::optional<NodeId> tension;
+    if (model_.needs_tension_density()) {
+      tension = graph_.add("tension_density", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          tension_density<D>(r, list_, W_tension, particles_.kind, particles_.position, particles_.mass, particles_.tension_density);
+        });
+        check_finite("tension_density", "tension density", particles_.tension_density, 1);
+      }, {neighbours});
+      readers.push_back(*tension);
+    }
+
+    const ViscosityModel viscosity{model_.nu, model_.eta2()};
+    std::vector<NodeId> forces;
+    forces.push_back(graph_.add("fluid_forces", [=, this] {
+      for_blocks(n, [&](IndexRange r) {
+        fluid_forces<D>(r, list_, W, viscosity, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
+                        particles_.pressure, derivatives_.fluid_acceleration);
+      });
+      check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
+    }, {pressure}));
+    std::vector<std::span<const Vec<D>>> contributions{derivatives_.fluid_acceleration};
+
+    if (model_.gravity != 0.0) {
+      forces.back() = graph_.add("gravity", [=, this] {
+        for_blocks(n, [&](IndexRange r) { gravity<D>(r, model_.gravity, particles_.kind, derivatives_.fluid_acceleration); });
+      }, {forces.back()});
+    }
+    if (model_.wall) {
+      forces.push_back(graph_.add("wall_forces", [=, this] {
+        const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag};
+        for_blocks(n, [&](IndexRange r) {
+          wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
+                         particles_.pressure, derivatives_.wall_acceleration, derivatives_.drag_rate);
+        });
+        check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
+        check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);
+      }, {pressure}));
+      contributions.push_back(derivatives_.wall_acceleration);
+    }
+    if (model_.damping_rate > 0.0) {
+      const bool add = model_.wall;
+      std::vector<NodeId> after{neighbours};
+      if (model_.wall) after = {forces.back()};
+      const NodeId damping = graph_.add("damping", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          uniform_damping(r, model_.damping_rate, add, particles_.kind, derivatives_.drag_rate);
+        });
+      }, after);
+      if (model_.wall) forces.back() = damping;
+      else forces.push_back(damping);
+    }
+    if (model_.cohesion) {
+      const double k = model_.cohesion_k;
+      if (model_.cohesion_form == CohesionForm::General) {
+        forces.push_back(graph_.add("cohesion", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            cohesion_from_tension_density<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass,
+                                             particles_.tension_density, derivatives_.cohesion_acceleration);
+          });
+          check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
+        }, {*tension}));
+      } else {
+        forces.push_back(graph_.add("cohesion", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            cohesion<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass, derivatives_.cohesion_acceleration);
+          });
+          check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
+        }, {neighbours}));
+      }
+      contributions.push_back(derivatives_.cohesion_acceleration);
+    }
+    if (model_.adhesion) {
+      forces.push_back(graph_.add("adhesion", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          adhesion<D>(r, list_, W_adhesion, model_.adhesion_k, particles_.kind, particles_.position, particles_.mass, derivatives_.adhesion_acceleration);
+        });
+        check_finite("adhesion", "acceleration", doubles(derivatives_.adhesion_acceleration), D);
+      }, {neighbours}));
+      contributions.push_back(derivatives_.adhesion_acceleration);
+    }
+
+    const NodeId total = graph_.add("accelerations", [=, this] {
+      for_blocks(n, [&](IndexRange r) { sum_accelerations<D>(r, contributions, derivatives_.acceleration); });
+    }, forces);
+    readers.push_back(total);
+
+    auto time_step = [=, this] {
+      const Extremes e = reduce_blocks(
+          n, Extremes{},
+          [&](IndexRange r) { return fluid_extremes<D>(r, particles_.kind, particles_.velocity, derivatives_.acceleration); },
+          [](const Extremes& a, const Extremes& b) { return join(a, b); });
+      last_step_ = choose_time_step(model_, e);
+      ++limit_counts_[static_cast<int>(last_step_.limit)];
+      if (last_step_.dt < model_.dt_floor)
+        throw NumericalFailure(fmt::format(
+            "the time step collapsed at step {} (t = {:.6g} s): dt = {:.3e} s is below the floor "
+            "{:.3e} s, limited by the {} criterion",
+            steps_ + 1, time_, last_step_.dt, model_.dt_floor, to_string(last_step_.limit)));
+    };
+
+    if (kdk) {
+      const NodeId close = graph_.add("kdk_close", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          kdk_close<D>(r, last_step_.dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
+                       particles_.velocity);
+        });
+        check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
+      }, readers);
+      graph_.add("time_step", time_step, {close});
+    } else {
+      const NodeId chosen = graph_.add("time_step", time_step, readers);
+      graph_.add("verlet_update", [=, this] {
+        const bool corrector = (steps_ + 1) % static_cast<std::size_t>(model_.verlet_corrector_every) == 0;
+        const double dt = last_step_.dt;
+        for_blocks(n, [&](IndexRange r) {
+          verlet_update<D>(r, dt, corrector, wall_floor, particles_.kind, derivatives_.acceleration, derivatives_.density_rate,
+                           derivatives_.drag_rate, particles_.position, particles_.velocity, particles_.velocity_previous, particles_.density,
+                           particles_.density_previous);
+        });
+        time_ += dt;
+        check_finite("verlet_update", "velocity", doubles(particles_.velocity), D);
+        check_finite("verlet_update", "density", particles_.density, 1);
+        check_domain("verlet_update");
+      }, {chosen});
+    }
+  });
+}
+
+template struct Derivatives<2>;
+template struct Derivatives<3>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph::engine

@@ -1,0 +1,82 @@
+#pragma once
+// The simulation: particle state, the per-step derivatives, the neighbour list and the task
+// graph that advances them. The graph is assembled from the model: a stage the scene does not
+// need (no wall, no gravity, no cohesion, no adhesion, no ρ̃) has no node.
+#include <array>
+#include <memory>
+
+#include "model.hpp"
+#include "neighbour_rebuild.hpp"
+#include "particles.hpp"
+#include "stages/time_step.hpp"
+#include "task_graph.hpp"
+
+namespace sph::engine {
+
+// What the stages compute each step from the state; not carried between steps except by the
+// kick-drift-kick integrator, which opens a step with the previous step's values.
+template <int D>
+struct Derivatives {
+  std::vector<double> density_rate;         // dρ/dt (eq. 1), kg/(m³ s)
+  std::vector<double> drag_rate;            // λ of the implicit wall drag, 1/s
+  std::vector<Vec<D>> fluid_acceleration;   // pressure + viscosity between fluid particles (+ g)
+  std::vector<Vec<D>> wall_acceleration;    // wall pressure (+ explicit wall drag)
+  std::vector<Vec<D>> cohesion_acceleration;
+  std::vector<Vec<D>> adhesion_acceleration;
+  std::vector<Vec<D>> acceleration;         // their sum
+  void resize(std::size_t n);
+};
+
+template <int D>
+class Simulation {
+ public:
+  Simulation(Particles<D> particles, const Model& model);
+  ~Simulation();
+
+  // One pass of the graph: one time step (the first kick-drift-kick pass only evaluates forces).
+  void step();
+
+  double time() const { return time_; }
+  std::size_t steps() const { return steps_; }
+  const TimeStep& last_step() const { return last_step_; }
+  const std::array<std::size_t, criterion_count>& limit_counts() const { return limit_counts_; }
+  std::size_t removed() const { return removed_; }
+  std::size_t rebuilds() const { return rebuild_.rebuilds(); }
+
+  const Particles<D>& particles() const { return particles_; }
+  const Derivatives<D>& derivatives() const { return derivatives_; }
+  const NeighbourList& neighbours() const { return list_; }
+  const Model& model() const { return model_; }
+  // Scenes may change the wall viscosity between steps (spreading → recoil).
+  void set_wall_viscosity(double nu_wall) { model_.wall_viscosity = nu_wall; }
+  // Test hook for the guards: poisons one particle's velocity before the given step.
+  void inject_nan_at_step(std::size_t step) { nan_step_ = step; }
+
+  const TaskGraph& graph() const { return graph_; }
+  TaskGraph& graph() { return graph_; }
+
+ private:
+  void build_graph();
+  void check_finite(const char* stage, const char* field, std::span<const double> values, int width) const;
+  void check_domain(const char* stage);
+  std::string describe(std::size_t i) const;
+
+  Particles<D> particles_;
+  Derivatives<D> derivatives_;
+  Model model_;
+  NeighbourList list_;
+  NeighbourRebuild<D> rebuild_;
+  TaskGraph graph_;
+  double time_ = 0.0;
+  std::size_t steps_ = 0;
+  TimeStep last_step_{0.0, Criterion::Acoustic};
+  std::array<std::size_t, criterion_count> limit_counts_{};
+  std::size_t removed_ = 0;
+  bool force_rebuild_ = true;
+  std::size_t nan_step_ = 0;
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace sph::engine

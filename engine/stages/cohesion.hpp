@@ -1,0 +1,27 @@
+#pragma once
+// Stage: van der Waals cohesion between fluid particles only (eq. 6 second term, eq. 5
+// p̃ = −k ρ̃²), on the cubic B-spline with h̃ = 1.8 h. The wall takes no part (MODEL.md fact 2).
+//   cancelled form:  a_i = 2k Σ_j m_j ∇_i W̃_ij           (p̃/ρ̃² = −k, MODEL.md fact 1)
+//   general form:    a_i = −Σ_j m_j (p̃_i/ρ̃_i² + p̃_j/ρ̃_j²) ∇_i W̃_ij, needs ρ̃ first.
+// Both give the same force for the quadratic law; the general one is the template for any other.
+#include <span>
+
+#include "engine/neighbour_list.hpp"
+#include "kernels/cubic_spline.hpp"
+
+namespace sph::engine {
+
+template <int D>
+void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
+              double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
+              std::span<const double> mass, std::span<Vec<D>> acceleration);
+
+template <int D>
+void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
+                                   const kernels::CubicSpline<D>& W_tension, double k,
+                                   std::span<const Kind> kind, std::span<const Vec<D>> position,
+                                   std::span<const double> mass,
+                                   std::span<const double> tension_density,
+                                   std::span<Vec<D>> acceleration);
+
+}  // namespace sph::engine

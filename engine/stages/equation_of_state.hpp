@@ -1,0 +1,21 @@
+#pragma once
+// Stage: the Tait equation of state (eq. 4), p = B ((ρ/ρ0)^γ − 1), B = c0² ρ0 / γ.
+#include <span>
+
+#include "engine/particles.hpp"
+
+namespace sph::engine {
+
+struct Tait {
+  double rho0, b, gamma;
+  bool integer_gamma;  // γ = 7 (the default) by multiplication: exact and ~10× faster than pow
+  Tait(double rho0_, double c0, double gamma_);
+  double pressure(double rho) const;
+  // Internal energy per unit mass, e(ρ) = ∫_{ρ0}^{ρ} p/ρ'² dρ', so that de/dρ = p/ρ² and e(ρ0) = 0.
+  double internal_energy(double rho) const;
+};
+
+void equation_of_state(IndexRange range, const Tait& eos, std::span<const double> density,
+                       std::span<double> pressure);
+
+}  // namespace sph::engine

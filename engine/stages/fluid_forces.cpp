@@ -1,0 +1,36 @@
+#include "fluid_forces.hpp"
+
+#include "engine/pair_loop.hpp"
+#include "engine/pair_terms.hpp"
+#include "instantiate.hpp"
+
+namespace sph::engine {
+
+template <int D, class Kernel>
+void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
+                  const ViscosityModel& viscosity, std::span<const Kind> kind,
+                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                  std::span<const double> mass, std::span<const double> density,
+                  std::span<const double> pressure, std::span<Vec<D>> acceleration) {
+  gather_pairs<Vec<D>, D>(
+      range, list, Segment::FluidNear, W.support(), position,
+      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
+        const double F = gradient_factor(W, r2);
+        const double rho_i = density[i], rho_j = density[j];
+        a += pressure_term(mass[j], pressure[i] / (rho_i * rho_i), pressure[j] / (rho_j * rho_j), F) * xij;
+        a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, rho_i, rho_j, viscosity.eta2) *
+             (velocity[i] - velocity[j]);
+      },
+      [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+}
+
+#define SPH_INSTANTIATE(D, K)                                                                    \
+  template void fluid_forces<D, K>(IndexRange, const NeighbourList&, const K&,                  \
+                                   const ViscosityModel&, std::span<const Kind>,                \
+                                   std::span<const Vec<D>>, std::span<const Vec<D>>,            \
+                                   std::span<const double>, std::span<const double>,            \
+                                   std::span<const double>, std::span<Vec<D>>);
+SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
+
+}  // namespace sph::engine

@@ -1,0 +1,22 @@
+#pragma once
+// Stage: fluid–fluid momentum exchange, pressure (eq. 2) and Morris viscosity with ν (eq. 3),
+// on the pressure kernel. Writes the acceleration of fluid particles; wall particles get zero.
+#include <span>
+
+#include "engine/neighbour_list.hpp"
+
+namespace sph::engine {
+
+struct ViscosityModel {
+  double nu;    // m²/s
+  double eta2;  // m², η² = 0.01 h²
+};
+
+template <int D, class Kernel>
+void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
+                  const ViscosityModel& viscosity, std::span<const Kind> kind,
+                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                  std::span<const double> mass, std::span<const double> density,
+                  std::span<const double> pressure, std::span<Vec<D>> acceleration);
+
+}  // namespace sph::engine

@@ -1,0 +1,31 @@
+#pragma once
+// Stage: fluid–wall interaction on the pressure kernel, for fluid particles.
+//  - Wall pressure (eq. 2 with j a wall particle). Both pressures enter clipped at zero: a wall
+//    pushes and never pulls; attraction to the wall is the adhesion stage's job. Without the
+//    clip, splash particles in tension were pulled into, and through, the wall (MODEL.md pitfalls).
+//  - Wall friction: Morris viscosity (eq. 3) with the wall's ν'. Wall particles are at rest, so it
+//    is a linear drag −λ_i v_i, λ_i = −Σ_wall 4 m_j ν' F r² / ((ρ_i + ρ_j)(r² + η²)) ≥ 0
+//    (MODEL.md fact 5). Explicit: added to the acceleration (λ_i output is 0). Implicit: λ_i is
+//    output and the integrator applies v ← v e^{−λΔt} exactly, stable at any Δt.
+#include <span>
+
+#include "engine/model.hpp"
+#include "engine/neighbour_list.hpp"
+
+namespace sph::engine {
+
+struct WallFriction {
+  double nu_wall;  // m²/s
+  double eta2;     // m²
+  WallDrag drag;
+};
+
+template <int D, class Kernel>
+void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
+                 const WallFriction& friction, std::span<const Kind> kind,
+                 std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                 std::span<const double> mass, std::span<const double> density,
+                 std::span<const double> pressure, std::span<Vec<D>> acceleration,
+                 std::span<double> drag_rate);
+
+}  // namespace sph::engine

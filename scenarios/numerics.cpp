@@ -1,0 +1,56 @@
+#include "numerics.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+namespace sph::scenarios {
+
+void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
+  p.define("dx", fmt::format("{:g}", d.dx));
+  p.define("h_over_dx", "1.3");
+  p.define("kernel", "quintic-mod");
+  p.define("tension_h_factor", "1.8");
+  p.define("cohesion_form", "cancelled");
+  p.define("tension_diagnostics", "false");
+  p.define("cfl", "0.2");
+  p.define("integrator", "kdk");
+  p.define("dt", "0");
+  p.define("dt_floor", "1e-3");
+  p.define("skin", "0.5");
+  p.define("search", "cell-list");
+  p.define("escape", "stop");
+  p.define("t_end", fmt::format("{:g}", d.t_end));
+  p.define("steps", "0");
+  p.define("sample_every", fmt::format("{:g}", d.sample_every));
+  p.define("frame_every", "0");
+  p.define("fault_nan_step", "0");
+}
+
+Resolution resolution(const ParamSet& p) {
+  Resolution r;
+  r.dx = p.real("dx");
+  r.h_over_dx = p.real("h_over_dx");
+  r.tension_h_factor = p.real("tension_h_factor");
+  r.h = r.h_over_dx * r.dx;
+  r.tension_h = r.tension_h_factor * r.h;
+  r.kernel = *kernels::parse_kernel(p.choice("kernel"));
+  return r;
+}
+
+void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) {
+  using namespace engine;
+  m.dx = res.dx;
+  m.h = res.h;
+  m.pressure_kernel = res.kernel;
+  m.tension_h = res.tension_h;
+  m.cohesion_form = p.choice("cohesion_form") == "general" ? CohesionForm::General : CohesionForm::Cancelled;
+  m.tension_diagnostics = p.flag("tension_diagnostics");
+  m.cfl = p.real("cfl");
+  m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
+  m.fixed_dt = p.real("dt");
+  m.dt_floor = p.real("dt_floor") * m.cfl * m.h / m.c0;
+  m.skin = p.real("skin") * res.dx;
+  m.search = p.choice("search") == "kd-tree" ? SearchKind::KdTree : SearchKind::CellList;
+  m.escape = p.choice("escape") == "remove" ? EscapePolicy::Remove : EscapePolicy::Stop;
+}
+
+}  // namespace sph::scenarios

@@ -1,0 +1,38 @@
+#pragma once
+// Scene object: the numerics of a run (resolution, kernel, integrator, step control, neighbour
+// search, run length and output cadence), declared as parameters and applied to the model.
+#include "engine/model.hpp"
+#include "parameters.hpp"
+#include "scene.hpp"
+
+namespace sph::scenarios {
+
+struct NumericsDefaults {
+  double dx;            // m
+  double t_end;         // s
+  double sample_every;  // s
+};
+
+void declare_numerics(ParamSet& params, const NumericsDefaults& defaults);
+
+struct Resolution {
+  double dx, h, tension_h;  // m
+  double h_over_dx, tension_h_factor;
+  kernels::KernelKind kernel;
+};
+Resolution resolution(const ParamSet& params);
+
+// Integrator, Courant number, neighbour search, fixed Δt, escape policy, cohesion form. Call after
+// the fluid is applied (the Δt floor is a fraction of the acoustic step, which needs c0).
+void apply_numerics(const ParamSet& params, const Resolution& res, engine::Model& model);
+
+template <int D>
+void apply_run_control(const ParamSet& params, SceneSetup<D>& setup) {
+  setup.t_end = params.real("t_end");
+  setup.steps = static_cast<std::size_t>(params.integer("steps"));
+  setup.sample_every = params.real("sample_every");
+  setup.frame_every = params.real("frame_every");
+  setup.nan_step = static_cast<std::size_t>(params.integer("fault_nan_step"));
+}
+
+}  // namespace sph::scenarios

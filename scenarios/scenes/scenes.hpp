@@ -1,0 +1,12 @@
+#pragma once
+// The named scenes' factories (one file each in this folder); scene_registry() lists them.
+#include <memory>
+
+#include "scenarios/scene.hpp"
+
+namespace sph::scenarios {
+
+std::unique_ptr<Scene> make_still_drop();
+std::unique_ptr<Scene> make_drop_on_wall();
+
+}  // namespace sph::scenarios

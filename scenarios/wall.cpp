@@ -1,0 +1,33 @@
+#include "wall.hpp"
+
+#include <cmath>
+
+namespace sph::scenarios {
+
+template <int D>
+std::size_t add_wall(engine::Particles<D>& p, const Wall<D>& wall, double dx, double rho0) {
+  const int reach = static_cast<int>(std::ceil(wall.half_width / dx));
+  const double mass = rho0 * std::pow(dx, D);
+  std::size_t added = 0;
+  std::array<int, D> n{};
+  auto visit = [&](auto&& self, int d) -> void {
+    if (d == D - 1) {
+      for (int layer = 0; layer < wall.layers; ++layer) {
+        engine::Vec<D> x;
+        for (int k = 0; k < D - 1; ++k) x[k] = wall.centre[k] + (n[k] + 0.5) * dx;
+        x[D - 1] = wall.surface - (layer + 0.5) * dx;
+        p.add(engine::Kind::Wall, mass, x, engine::Vec<D>::Zero(), rho0);
+        ++added;
+      }
+      return;
+    }
+    for (n[d] = -reach; n[d] < reach; ++n[d]) self(self, d + 1);
+  };
+  visit(visit, 0);
+  return added;
+}
+
+template std::size_t add_wall<2>(engine::Particles<2>&, const Wall<2>&, double, double);
+template std::size_t add_wall<3>(engine::Particles<3>&, const Wall<3>&, double, double);
+
+}  // namespace sph::scenarios
