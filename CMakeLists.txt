@@ -55,6 +55,7 @@ file(GLOB SPH_STUDY_SOURCES CONFIGURE_DEPENDS perf/studies/*.cpp)
 if(SPH_STUDY_SOURCES)
   add_library(sph_studies STATIC ${SPH_STUDY_SOURCES})
   target_link_libraries(sph_studies PUBLIC sph_scenarios)
+  target_compile_definitions(sph_studies PRIVATE SPHDROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set(SPH_STUDIES sph_studies)
 endif()
 

@@ -6,7 +6,7 @@ namespace sph::engine {
 
 template <int D>
 std::pair<Vec<D>, Vec<D>> bounding_box(std::span<const Vec<D>> points, double pad) {
-  if (points.empty()) return {Vec<D>::Zero(), Vec<D>::Ones()};
+  if (points.empty()) return {Vec<D>::Constant(-pad), Vec<D>::Constant(pad)};
   Vec<D> lo = points[0], hi = points[0];
   for (const auto& x : points) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   return {lo.array() - pad, hi.array() + pad};

@@ -24,7 +24,7 @@ class CellListSearch final : public NeighbourSearch<D> {
   std::vector<std::uint32_t> sorted_;
 };
 
-// The bounding box of `points`, padded by `pad` on every side (a unit box for no points).
+// The bounding box of `points`, padded by `pad` on every side (a box of half-width pad for none).
 template <int D>
 std::pair<Vec<D>, Vec<D>> bounding_box(std::span<const Vec<D>> points, double pad);
 

@@ -121,23 +121,29 @@ void Simulation<D>::build_graph() {
       if (rebuild_.update(particles_, list_, force_rebuild_)) force_rebuild_ = false;
     }, start);
 
-    const NodeId density_rate = graph_.add("continuity", [=, this] {
-      for_blocks(n, [&](IndexRange r) {
-        continuity<D>(r, list_, W, particles_.position, particles_.velocity, particles_.mass, derivatives_.density_rate);
-      });
-      check_finite("continuity", "density rate", derivatives_.density_rate, 1);
-    }, {neighbours});
-
-    // Kick-drift-kick drifts the density before the pressure is evaluated (stages/integrate.hpp).
+    // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
     NodeId density_ready = neighbours;
     if (kdk) {
+      const double list_radius = model_.narrow_support() + model_.skin;
       density_ready = graph_.add("density_update", [=, this] {
         const double dt = last_step_.dt;
         for_blocks(n, [&](IndexRange r) {
-          kdk_density(r, dt, wall_floor, particles_.kind, derivatives_.density_rate, particles_.density);
+          continuity_along_drift<D>(r, list_, W, list_radius, dt, wall_floor, particles_.kind,
+                                    particles_.position, particles_.velocity, particles_.mass,
+                                    particles_.density);
         });
         check_finite("density_update", "density", particles_.density, 1);
-      }, {density_rate});
+      }, {neighbours});
+    }
+    std::vector<NodeId> readers{density_ready};  // every node reading the state, before it moves
+    if (!kdk) {
+      readers.push_back(graph_.add("continuity", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          continuity<D>(r, list_, W, particles_.position, particles_.velocity, particles_.mass,
+                        derivatives_.density_rate);
+        });
+        check_finite("continuity", "density rate", derivatives_.density_rate, 1);
+      }, {neighbours}));
     }
 
     const NodeId pressure = graph_.add("equation_of_state", [=, this] {
@@ -145,7 +151,6 @@ void Simulation<D>::build_graph() {
       check_finite("equation_of_state", "pressure", particles_.pressure, 1);
     }, {density_ready});
 
-    std::vector<NodeId> readers{density_rate};  // every node reading the state, before it moves
     std::optional<NodeId> tension;
     if (model_.needs_tension_density()) {
       tension = graph_.add("tension_density", [=, this] {

@@ -6,7 +6,7 @@ namespace sph::scenarios {
 
 void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("dx", fmt::format("{:g}", d.dx));
-  p.define("h_over_dx", "1.3");
+  p.define("h_over_dx", "2");
   p.define("kernel", "quintic-mod");
   p.define("tension_h_factor", "1.8");
   p.define("cohesion_form", "cancelled");

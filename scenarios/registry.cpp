@@ -7,6 +7,9 @@ const std::vector<std::unique_ptr<Scene>>& scene_registry() {
     std::vector<std::unique_ptr<Scene>> s;
     s.push_back(make_still_drop());
     s.push_back(make_drop_on_wall());
+    s.push_back(make_oscillation());
+    s.push_back(make_laplace());
+    s.push_back(make_square());
     return s;
   }();
   return scenes;

@@ -2,6 +2,7 @@
 file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sphdrop_tests ${SPH_TEST_SOURCES})
 target_link_libraries(sphdrop_tests PRIVATE sph_scenarios ${SPH_STUDIES} doctest::doctest)
+target_include_directories(sphdrop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sphdrop_tests PRIVATE
   SPHDROP_BINARY="$<TARGET_FILE:sphdrop>" SPHDROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(sphdrop_tests sphdrop)

@@ -76,6 +76,22 @@ SceneRequest resolve_request(const CommonOptions& options) {
   return request;
 }
 
+studies::StudyOptions study_options(const CommonOptions& options, const std::string& name, const std::string& scene) {
+  CommonOptions as_scene = options;
+  as_scene.scene = scene;
+  const SceneRequest request = resolve_request(as_scene);  // validates --dim, --config, --set
+  studies::StudyOptions study;
+  study.out = options.out.empty() ? "out/" + name : options.out;
+  study.dim = request.dim;
+  study.force = options.force;
+  study.quiet = options.quiet;
+  study.threads = options.threads;
+  const scenarios::ParamSet defaults = request.scene->parameters(request.dim);
+  for (const auto& [key, value] : request.params.values())
+    if (!defaults.has(key) || defaults.values().at(key) != value) study.common.emplace_back(key, value);
+  return study;
+}
+
 int print_graph(const CommonOptions& options, std::ostream& out) {
   SceneRequest request = resolve_request(options);
   // The graph depends on the model alone: skip the drop's relaxation to print it at once.

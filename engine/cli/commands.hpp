@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scenarios/parameters.hpp"
+#include "perf/studies/study_runner.hpp"
 #include "scenarios/scene.hpp"
 
 namespace sph::cli {
@@ -37,5 +38,9 @@ struct SceneRequest {
   scenarios::ParamSet params;
 };
 SceneRequest resolve_request(const CommonOptions& options);
+
+// Study options from the common ones: the folder (default out/NAME), the dimension (default: the
+// scene's), the user's --set and --config as overrides for every case.
+studies::StudyOptions study_options(const CommonOptions& options, const std::string& name, const std::string& scene);
 
 }  // namespace sph::cli

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "perf/studies/calibrate_tension.hpp"
 #include "sphdrop_version.hpp"
 
 using namespace sph;
@@ -42,6 +43,15 @@ int main(int argc, char** argv) {
   run->add_option("scene", common.scene, "scene name")->required();
   add_scene_options(run);
 
+  auto* calibrate = app.add_subcommand("calibrate", "calibrate a model coefficient against a target");
+  calibrate->require_subcommand(1);
+  auto* tension = calibrate->add_subcommand("tension", "find the cohesion k that gives surface tension S");
+  double sigma = 0.0;
+  bool write_table = false;
+  tension->add_option("--sigma", sigma, "target surface tension (N/m)")->required();
+  tension->add_flag("--write", write_table, "store the result in scenarios/tension_calibration.csv");
+  add_scene_options(tension);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +66,10 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(scenes)) return cli::guarded([&] { return cli::list_scenes(std::cout); });
   if (app.got_subcommand(graph)) return cli::guarded([&] { return cli::print_graph(common, std::cout); });
   if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
+  if (tension->parsed())
+    return cli::guarded([&] {
+      return studies::calibrate_tension(cli::study_options(common, "calibrate-tension", "oscillation"), sigma, write_table);
+    });
   std::cout << app.help();
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "continuity.hpp"
 
+#include <algorithm>
+
 #include "engine/pair_loop.hpp"
 #include "instantiate.hpp"
 
@@ -17,10 +19,33 @@ void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
       [&](std::size_t i, double rate) { density_rate[i] = rate; });
 }
 
+template <int D, class Kernel>
+void continuity_along_drift(IndexRange range, const NeighbourList& list, const Kernel& W,
+                            double list_radius, double dt, double wall_density_floor,
+                            std::span<const Kind> kind, std::span<const Vec<D>> position,
+                            std::span<const Vec<D>> velocity, std::span<const double> mass,
+                            std::span<double> density) {
+  gather_pairs<double, D>(
+      range, list, Segment::Near, list_radius, position, every_particle,
+      [&](double& increment, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
+        const Vec<D> xij_before = xij - dt * (velocity[i] - velocity[j]);
+        increment += mass[j] * (W.W(std::sqrt(r2)) - W.W(xij_before.norm()));
+      },
+      [&](std::size_t i, double increment) {
+        if (kind[i] == Kind::Removed) return;
+        density[i] += increment;
+        if (kind[i] == Kind::Wall) density[i] = std::max(density[i], wall_density_floor);
+      });
+}
+
 #define SPH_INSTANTIATE(D, K)                                                                    \
   template void continuity<D, K>(IndexRange, const NeighbourList&, const K&,                    \
                                  std::span<const Vec<D>>, std::span<const Vec<D>>,              \
-                                 std::span<const double>, std::span<double>);
+                                 std::span<const double>, std::span<double>);                \
+  template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
+                                             double, double, std::span<const Kind>,              \
+                                             std::span<const Vec<D>>, std::span<const Vec<D>>,   \
+                                             std::span<const double>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

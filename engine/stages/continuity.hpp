@@ -13,4 +13,18 @@ void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
                 std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                 std::span<const double> mass, std::span<double> density_rate);
 
+// Stage: eq. 1 integrated exactly along a drift. While positions drift with constant velocities,
+// dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij = d/dt Σ_j m_j W(|x_ij(t)|), so over a drift of Δt
+//   ρ_i ← ρ_i + Σ_j m_j [W(|x_ij|) − W(|x_ij − Δt v_ij|)]
+// with x the drifted positions. The kick-drift-kick integrator uses this in place of a
+// rate × Δt: it keeps ρ a function of the positions, as the pressure forces assume, so the
+// scheme stays time-reversible and the energy does not drift (tests/engine/test_integrators).
+// The loop runs to the list radius (support + skin): a pair may have left the support.
+template <int D, class Kernel>
+void continuity_along_drift(IndexRange range, const NeighbourList& list, const Kernel& W,
+                            double list_radius, double dt, double wall_density_floor,
+                            std::span<const Kind> kind, std::span<const Vec<D>> position,
+                            std::span<const Vec<D>> velocity, std::span<const double> mass,
+                            std::span<double> density);
+
 }  // namespace sph::engine

@@ -58,15 +58,6 @@ void kdk_open(IndexRange range, double dt, std::span<const Kind> kind,
     if (kind[i] == Kind::Fluid) position[i] += dt * velocity[i];
 }
 
-void kdk_density(IndexRange range, double dt, double wall_density_floor, std::span<const Kind> kind,
-                 std::span<const double> density_rate, std::span<double> density) {
-  for (std::size_t i = range.begin; i < range.end; ++i) {
-    if (kind[i] == Kind::Removed) continue;
-    density[i] += dt * density_rate[i];
-    if (kind[i] == Kind::Wall) density[i] = std::max(density[i], wall_density_floor);
-  }
-}
-
 template <int D>
 void sum_accelerations(IndexRange range, std::span<const std::span<const Vec<D>>> contributions,
                        std::span<Vec<D>> total) {

@@ -24,18 +24,15 @@ void verlet_update(IndexRange range, double dt, bool corrector, double wall_dens
                    std::span<double> density_previous);
 
 // Kick-drift-kick (velocity Verlet). Density is a position-like variable: it drifts with the
-// positions, from the continuity equation evaluated with the half-step velocity, so the pressure
-// that drives the closing kick belongs to the same instant as the positions.
+// positions (stages/continuity.hpp, continuity_along_drift), so the pressure that drives the
+// closing kick belongs to the same instant as the positions.
 //   open:    v^{n+½} = v^n + ½Δt a^n (with drag);  x^{n+1} = x^n + Δt v^{n+½}
-//   density: ρ^{n+1} = ρ^n + Δt ρ̇(x^{n+1}, v^{n+½})
+//   density: eq. 1 integrated exactly along that drift
 //   close:   v^{n+1} = v^{n+½} + ½Δt a^{n+1} (with drag)
 template <int D>
 void kdk_open(IndexRange range, double dt, std::span<const Kind> kind,
               std::span<const Vec<D>> acceleration, std::span<const double> drag_rate,
               std::span<Vec<D>> position, std::span<Vec<D>> velocity);
-
-void kdk_density(IndexRange range, double dt, double wall_density_floor, std::span<const Kind> kind,
-                 std::span<const double> density_rate, std::span<double> density);
 
 template <int D>
 void kdk_close(IndexRange range, double dt, std::span<const Kind> kind,

@@ -8,5 +8,8 @@ namespace sph::scenarios {
 
 std::unique_ptr<Scene> make_still_drop();
 std::unique_ptr<Scene> make_drop_on_wall();
+std::unique_ptr<Scene> make_oscillation();
+std::unique_ptr<Scene> make_laplace();
+std::unique_ptr<Scene> make_square();
 
 }  // namespace sph::scenarios

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (Release) and runs each one, printing its Markdown tables; the numbers go
+# into perf/RESULTS.md by hand. One section per benchmark: append new ones at the end.
+#
+#   perf/run_benchmarks.sh            # build dir: build/
+#   BUILD_DIR=build-x perf/run_benchmarks.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build_dir=${BUILD_DIR:-build}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+# Configures only when the build folder is new, so an existing configuration (and its other
+# targets) is left as it is; the build itself is incremental.
+build_target() {
+  [[ -f "$build_dir/CMakeCache.txt" ]] || cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build_dir" -j "$jobs" --target "$1" >/dev/null
+  grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' "$build_dir/CMakeCache.txt" ||
+    echo "warning: $build_dir is not a Release build; timings will not be comparable" >&2
+}
+
+section() { printf '\n## %s\n\n' "$1"; }
+
+# ---- Neighbour rebuild: sort, index build, queries + CSR fill; cell list vs KD-tree ----------
+section "Neighbour rebuild"
+build_target bench_neighbours
+for threads in 1 2; do
+  "$build_dir/perf/bench_neighbours" --threads "$threads"
+  echo
+done

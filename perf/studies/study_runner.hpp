@@ -1,0 +1,43 @@
+#pragma once
+// What every study and sweep shares: running one case of a named scene with parameter overrides
+// into its own subfolder, and the folder and CSV conventions.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sph::studies {
+
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+struct StudyOptions {
+  std::filesystem::path out;  // the study's folder
+  int dim = 3;
+  Overrides common;           // the user's --set, applied to every case
+  bool force = false;
+  bool quiet = false;
+  int threads = 0;
+};
+
+struct CaseResult {
+  int exit_code;
+  nlohmann::json summary;
+  std::filesystem::path folder;
+};
+
+// Runs `scene` with the study's common overrides, then `overrides`, into out/<name>.
+CaseResult run_case(const StudyOptions& options, const std::string& scene, const std::string& name,
+                    const Overrides& overrides);
+
+// Checks (without creating it) that the study's folder may be written, and validates the user's
+// overrides against `scene` before any case runs.
+void check_study(const StudyOptions& options, const std::string& scene);
+
+// Runs `script` (a file in perf/plots/) with the system Python on `args`; logs and carries on if
+// it fails (plots are a convenience: the CSV is the result).
+void make_plot(const std::string& script, const std::vector<std::string>& args);
+
+std::string format_number(double value);
+
+}  // namespace sph::studies

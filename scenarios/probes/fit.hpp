@@ -1,0 +1,26 @@
+#pragma once
+// Curve fits the probes use: a damped cosine (oscillation period and damping, robust to
+// particle noise where counting zero crossings is not) and a straight line.
+#include <vector>
+
+namespace sph::scenarios {
+
+struct DampedCosine {
+  double offset, amplitude, damping, omega, phase;  // c + a e^{−βt} cos(ωt + φ); β, ω in 1/s
+  double rms_residual;                              // of the fit
+  double r_squared;
+  double value(double t) const;
+};
+
+// Least-squares fit of c + e^{−βt} (A cos ωt + B sin ωt) to (t, y). The model is linear in c, A,
+// B: they are solved exactly for each (ω, β), which are found by a grid search over
+// [omega_min, omega_max] × [0, omega_max/2] and then refined by shrinking-step coordinate search.
+DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y, double omega_min,
+                               double omega_max);
+
+struct Line {
+  double intercept, slope, r_squared;
+};
+Line fit_line(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace sph::scenarios

@@ -1,0 +1,47 @@
+#pragma once
+// Probe: the Laplace pressure jump of drops at rest. For each drop the mechanical pressure inside,
+// P = p + p̃ = p − k ρ̃², averaged over its interior (r < R − 2h̃, at least R/3: the surface layer,
+// where the cohesion kernel is cut, is excluded) and over time after settling, against the outside
+// pressure 0. Particle-scale stress noise (±100 Pa in 2D at dx = 0.04 mm) is of the order of the
+// jump itself, so the averages over many particles and samples are what make it measurable. A straight-line
+// fit of P against 1/R over the drops gives the effective σ: P = σ/R (2D), 2σ/R (3D). Also the
+// spurious currents: the largest speed and the capillary number μ|u|max/σ after it settles.
+#include <vector>
+
+#include "fit.hpp"
+#include "scenarios/scene.hpp"
+
+namespace sph::scenarios {
+
+template <int D>
+class LaplaceProbe final : public Probe<D> {
+ public:
+  struct DropRange {
+    std::uint32_t first_id, end_id;  // particle ids [first, end)
+    engine::Vec<D> centre;
+    double radius;
+  };
+  LaplaceProbe(std::vector<DropRange> drops, double sigma, double k, double mu, double tension_h, double settle_time)
+      : drops_(std::move(drops)), sigma_(sigma), k_(k), mu_(mu), tension_h_(tension_h), settle_time_(settle_time) {}
+  void sample(engine::Simulation<D>& sim) override;
+  void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+
+  struct Result {
+    std::vector<double> inverse_radius, pressure_jump;  // 1/m, Pa (time-averaged after settling)
+    Line fit;
+    double sigma_effective, max_speed, capillary_number;
+  };
+  Result result() const;
+
+ private:
+  std::vector<DropRange> drops_;
+  double sigma_, k_, mu_, tension_h_, settle_time_;
+  std::vector<std::vector<double>> jumps_;  // per sample, per drop
+  std::vector<double> max_speed_;
+  std::vector<double> t_;
+};
+
+extern template class LaplaceProbe<2>;
+extern template class LaplaceProbe<3>;
+
+}  // namespace sph::scenarios

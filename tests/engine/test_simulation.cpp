@@ -1,0 +1,121 @@
+// The SPH step as a whole (engine/simulation.cpp): conservation, the cohesion's two forms,
+// graph pruning and determinism across thread counts.
+#include <doctest/doctest.h>
+#include <oneapi/tbb/global_control.h>
+
+#include <algorithm>
+#include <random>
+
+#include "engine/diagnostics.hpp"
+#include "support/scenes.hpp"
+
+using namespace sph;
+using engine::Vec;
+
+namespace {
+// A drop with a random velocity field, so pressure, viscosity and cohesion all act.
+template <int D>
+engine::Simulation<D> stirred_drop(const test::Overrides& overrides = {}) {
+  auto setup = test::build_scene<D>("still-drop", overrides);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> u(0.0, 0.05);
+  for (auto& v : setup.particles.velocity)
+    for (int d = 0; d < D; ++d) v[d] = u(rng);
+  setup.particles.velocity_previous = setup.particles.velocity;
+  return engine::Simulation<D>(std::move(setup.particles), setup.model);
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("linear momentum is conserved to round-off (pressure, cohesion, viscosity)", V, Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  for (const char* integrator : {"kdk", "verlet"}) {
+    CAPTURE(integrator);
+    auto sim = stirred_drop<D>({{"integrator", integrator}, {"relax_time", "0"}, {"nu", "1e-4"}});
+    const Vec<D> p0 = engine::fluid_momentum(sim.particles());
+    double scale = 0.0;  // Σ m |v|: the size of the momenta that must cancel
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+      scale += sim.particles().mass[i] * sim.particles().velocity[i].norm();
+    for (int s = 0; s < 300; ++s) sim.step();
+    const Vec<D> p1 = engine::fluid_momentum(sim.particles());
+    // Each pair force is antisymmetric bit for bit (x_ji = −x_ij exactly, the rest symmetric), so
+    // only the summation order rounds: ~1e-16 per step, 300 steps, a few hundred terms.
+    CHECK((p1 - p0).norm() < 1e-11 * scale);
+    CHECK(sim.steps() == 300);
+  }
+}
+
+TEST_CASE_TEMPLATE("cohesion through rho~ equals the cancelled form 2k sum m grad W~", V, Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  auto cancelled = stirred_drop<D>({{"relax_time", "0"}});
+  auto general = stirred_drop<D>({{"relax_time", "0"}, {"cohesion_form", "general"}});
+  cancelled.step();
+  general.step();
+  const auto& a = cancelled.derivatives().cohesion_acceleration;
+  const auto& b = general.derivatives().cohesion_acceleration;
+  double largest = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    largest = std::max(largest, a[i].norm()), worst = std::max(worst, (a[i] - b[i]).norm());
+  CHECK(largest > 0.0);
+  // (−k ρ̃²)/ρ̃² rounds to −k within an ulp or two, so the forms agree to ~1e-15 relative.
+  CHECK(worst < 1e-13 * largest);
+  const auto names = general.graph().node_names();
+  CHECK(std::count(names.begin(), names.end(), "tension_density") == 1);
+  const auto edges = general.graph().edges();
+  CHECK(std::count(edges.begin(), edges.end(), std::pair<std::string, std::string>{"tension_density", "cohesion"}) == 1);
+}
+
+namespace {
+std::vector<std::string> sorted(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+template <int D>
+std::vector<std::string> graph_of(const std::string& scene, const test::Overrides& overrides) {
+  auto setup = test::build_scene<D>(scene, overrides);
+  return sorted(engine::Simulation<D>(engine::Particles<D>{}, setup.model).graph().node_names());
+}
+}  // namespace
+
+TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs") {
+  const test::Overrides fast{{"relax_time", "0"}};
+  // Kick-drift-kick drifts the density in `density_update` (no separate continuity rate).
+  const std::vector<std::string> kdk_core{"accelerations", "density_update", "equation_of_state", "fluid_forces",
+                                          "kdk_close", "kdk_open", "neighbours", "time_step"};
+  auto with = [](std::vector<std::string> v, std::initializer_list<const char*> extra) {
+    for (auto e : extra) v.push_back(e);
+    return sorted(v);
+  };
+  // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
+  CHECK(graph_of<2>("still-drop", fast) == with(kdk_core, {"cohesion"}));
+  // Without surface tension there is no cohesion stage either.
+  CHECK(graph_of<3>("still-drop", {{"relax_time", "0"}, {"sigma", "0"}}) == sorted(kdk_core));
+  // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
+  CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"tension_diagnostics", "true"}}) ==
+        with(kdk_core, {"cohesion", "tension_density"}));
+  // On a wall under gravity: wall and gravity stages; adhesion only when switched on.
+  CHECK(graph_of<2>("drop-on-wall", fast) == with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<3>("drop-on-wall", {{"relax_time", "0"}, {"adhesion", "0.5"}}) ==
+        with(kdk_core, {"adhesion", "cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"gravity", "0"}}) ==
+        with(kdk_core, {"cohesion", "wall_forces"}));
+  // The Verlet graph has one update stage and no density drift stage.
+  CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"integrator", "verlet"}}) ==
+        sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
+                "time_step", "verlet_update"}));
+}
+
+TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  auto run = [](int threads, const char* integrator) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    auto setup = test::build_scene<D>("drop-on-wall", {{"integrator", integrator}, {"adhesion", "0.3"},
+                                                        {"tension_diagnostics", "true"}});
+    engine::Simulation<D> sim(std::move(setup.particles), setup.model);
+    for (int s = 0; s < 150; ++s) sim.step();
+    return engine::checksum(sim.particles());
+  };
+  for (const char* integrator : {"kdk", "verlet"}) {
+    CAPTURE(integrator);
+    CHECK(run(1, integrator) == run(2, integrator));
+  }
+}
