@@ -4,8 +4,10 @@
 // not depend on how the range was split between threads.
 //
 // A pair term is a small callable (acc, i, j, x_ij, r²) -> void that adds one pair's
-// contribution to the accumulator; it holds no loop. `finish(i, acc)` stores the result.
+// contribution to the accumulator; it holds no loop. A term that also takes the list entry's
+// index (acc, i, j, x_ij, r², entry) can keep per-pair state. `finish(i, acc)` stores the result.
 #include <span>
+#include <type_traits>
 
 #include "neighbour_list.hpp"
 
@@ -27,10 +29,18 @@ inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment se
     Accumulator acc = zero_of<Accumulator>();
     if (active(i)) {
       const Vec<D> xi = x[i];
-      for (const std::uint32_t j : list.of(i, segment)) {
+      const auto neighbours = list.of(i, segment);
+      const std::size_t first = static_cast<std::size_t>(neighbours.data() - list.index.data());
+      for (std::size_t k = 0; k < neighbours.size(); ++k) {
+        const std::uint32_t j = neighbours[k];
         const Vec<D> xij = xi - x[j];
         const double r2 = xij.squaredNorm();
-        if (r2 < support2) term(acc, i, j, xij, r2);
+        if (r2 >= support2) continue;
+        if constexpr (std::is_invocable_v<Term&, Accumulator&, std::size_t, std::uint32_t, const Vec<D>&, double,
+                                          std::size_t>)
+          term(acc, i, j, xij, r2, first + k);
+        else
+          term(acc, i, j, xij, r2);
       }
     }
     finish(i, acc);

@@ -23,6 +23,7 @@ template <int D>
 void Derivatives<D>::resize(std::size_t n) {
   density_rate.assign(n, 0.0);
   drag_rate.assign(n, 0.0);
+  pressure_over_density2.assign(n, 0.0);
   for (auto* v : {&fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
                   &adhesion_acceleration, &acceleration})
     v->assign(n, Vec<D>::Zero());
@@ -35,6 +36,7 @@ Simulation<D>::Simulation(Particles<D> particles, const Model& model)
   derivatives_.resize(particles_.size());
   rebuild_.update(particles_, list_, true);  // probes may read the list before the first step
   force_rebuild_ = false;
+  pair_kernel_valid_ = false;
   build_graph();
 }
 
@@ -118,7 +120,10 @@ void Simulation<D>::build_graph() {
       }));
     }
     const NodeId neighbours = graph_.add("neighbours", [=, this] {
-      if (rebuild_.update(particles_, list_, force_rebuild_)) force_rebuild_ = false;
+      if (rebuild_.update(particles_, list_, force_rebuild_)) {
+        force_rebuild_ = false;
+        pair_kernel_valid_ = false;
+      }
     }, start);
 
     // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
@@ -127,11 +132,13 @@ void Simulation<D>::build_graph() {
       const double list_radius = model_.narrow_support() + model_.skin;
       density_ready = graph_.add("density_update", [=, this] {
         const double dt = last_step_.dt;
+        pair_kernel_.resize(list_.entries());
         for_blocks(n, [&](IndexRange r) {
-          continuity_along_drift<D>(r, list_, W, list_radius, dt, wall_floor, particles_.kind,
-                                    particles_.position, particles_.velocity, particles_.mass,
+          continuity_along_drift<D>(r, list_, W, list_radius, dt, wall_floor, pair_kernel_valid_, particles_.kind,
+                                    particles_.position, particles_.velocity, particles_.mass, pair_kernel_,
                                     particles_.density);
         });
+        pair_kernel_valid_ = true;
         check_finite("density_update", "density", particles_.density, 1);
       }, {neighbours});
     }
@@ -147,7 +154,9 @@ void Simulation<D>::build_graph() {
     }
 
     const NodeId pressure = graph_.add("equation_of_state", [=, this] {
-      for_blocks(n, [&](IndexRange r) { equation_of_state(r, eos, particles_.density, particles_.pressure); });
+      for_blocks(n, [&](IndexRange r) {
+        equation_of_state(r, eos, particles_.density, particles_.pressure, derivatives_.pressure_over_density2);
+      });
       check_finite("equation_of_state", "pressure", particles_.pressure, 1);
     }, {density_ready});
 
@@ -167,7 +176,7 @@ void Simulation<D>::build_graph() {
     forces.push_back(graph_.add("fluid_forces", [=, this] {
       for_blocks(n, [&](IndexRange r) {
         fluid_forces<D>(r, list_, W, viscosity, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
-                        particles_.pressure, derivatives_.fluid_acceleration);
+                        derivatives_.pressure_over_density2, derivatives_.fluid_acceleration);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
     }, {pressure}));
@@ -183,7 +192,7 @@ void Simulation<D>::build_graph() {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag};
         for_blocks(n, [&](IndexRange r) {
           wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
-                         particles_.pressure, derivatives_.wall_acceleration, derivatives_.drag_rate);
+                         derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate);
         });
         check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
         check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);

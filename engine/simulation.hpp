@@ -19,6 +19,7 @@ template <int D>
 struct Derivatives {
   std::vector<double> density_rate;         // dρ/dt (eq. 1), kg/(m³ s)
   std::vector<double> drag_rate;            // λ of the implicit wall drag, 1/s
+  std::vector<double> pressure_over_density2;  // p/ρ² per particle (m⁵/(kg s²)), for eq. 2
   std::vector<Vec<D>> fluid_acceleration;   // pressure + viscosity between fluid particles (+ g)
   std::vector<Vec<D>> wall_acceleration;    // wall pressure (+ explicit wall drag)
   std::vector<Vec<D>> cohesion_acceleration;
@@ -66,6 +67,8 @@ class Simulation {
   Model model_;
   NeighbourList list_;
   NeighbourRebuild<D> rebuild_;
+  std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
+  bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;
   std::size_t steps_ = 0;

@@ -5,6 +5,7 @@ namespace sph::scenarios {
 const std::vector<std::unique_ptr<Scene>>& scene_registry() {
   static const std::vector<std::unique_ptr<Scene>> scenes = [] {
     std::vector<std::unique_ptr<Scene>> s;
+    s.push_back(make_impact());
     s.push_back(make_still_drop());
     s.push_back(make_drop_on_wall());
     s.push_back(make_oscillation());

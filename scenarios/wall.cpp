@@ -1,8 +1,23 @@
 #include "wall.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 
 namespace sph::scenarios {
+
+int wall_layers(ParamSet& p, double support, double dx) {
+  const int needed = static_cast<int>(std::ceil(support / dx - 1e-9));
+  if (p.is_auto("wall_layers")) {
+    p.resolve("wall_layers", needed);
+    return needed;
+  }
+  const int layers = static_cast<int>(p.integer("wall_layers"));
+  if (layers < needed)
+    throw BadInput(fmt::format("parameter wall_layers = {}: the wall must be at least as deep as the kernel "
+                               "support {:.3g} m, i.e. wall_layers >= {}", layers, support, needed));
+  return layers;
+}
 
 template <int D>
 std::size_t add_wall(engine::Particles<D>& p, const Wall<D>& wall, double dx, double rho0) {

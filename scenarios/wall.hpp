@@ -5,6 +5,7 @@
 // lattice resting on it would end. It covers a square (3D) or segment (2D) of half-width
 // `half_width` about `centre`: only the area the drop can reach.
 #include "engine/particles.hpp"
+#include "parameters.hpp"
 
 namespace sph::scenarios {
 
@@ -15,6 +16,10 @@ struct Wall {
   double half_width;               // m
   int layers = 3;
 };
+
+// The wall_layers parameter: "auto" is as many layers as the kernel support is deep (a fluid
+// particle at the surface then sees a full kernel of wall); an explicit value must reach as deep.
+int wall_layers(ParamSet& params, double support, double dx);
 
 template <int D>
 std::size_t add_wall(engine::Particles<D>& particles, const Wall<D>& wall, double dx, double rho0);

@@ -10,6 +10,8 @@
 
 #include "commands.hpp"
 #include "perf/studies/calibrate_tension.hpp"
+#include "perf/studies/table1.hpp"
+#include "perf/studies/wall_viscosity.hpp"
 #include "sphdrop_version.hpp"
 
 using namespace sph;
@@ -52,6 +54,21 @@ int main(int argc, char** argv) {
   tension->add_flag("--write", write_table, "store the result in scenarios/tension_calibration.csv");
   add_scene_options(tension);
 
+  auto* wall_viscosity = calibrate->add_subcommand("wall-viscosity", "find the wall viscosity that gives phi_max = X");
+  double target_phi = 0.0;
+  wall_viscosity->add_option("--target-phi", target_phi, "target maximum spreading ratio")->required();
+  add_scene_options(wall_viscosity);
+
+  auto* sweep = app.add_subcommand("sweep", "a parameter sweep");
+  sweep->require_subcommand(1);
+  auto* table1 = sweep->add_subcommand("table1", "the paper's Table 1: five impacts, one a Weber number");
+  add_scene_options(table1);
+
+  auto* study = app.add_subcommand("study", "a multi-run study");
+  std::string study_name;
+  study->add_option("name", study_name, "wall-viscosity")->required()->check(CLI::IsMember({"wall-viscosity"}));
+  add_scene_options(study);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +83,14 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(scenes)) return cli::guarded([&] { return cli::list_scenes(std::cout); });
   if (app.got_subcommand(graph)) return cli::guarded([&] { return cli::print_graph(common, std::cout); });
   if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
+  if (wall_viscosity->parsed())
+    return cli::guarded([&] {
+      return studies::calibrate_wall_viscosity(cli::study_options(common, "calibrate-wall-viscosity", "impact"), target_phi);
+    });
+  if (table1->parsed())
+    return cli::guarded([&] { return studies::sweep_table1(cli::study_options(common, "table1", "impact")); });
+  if (study->parsed())
+    return cli::guarded([&] { return studies::study_wall_viscosity(cli::study_options(common, study_name, "impact")); });
   if (tension->parsed())
     return cli::guarded([&] {
       return studies::calibrate_tension(cli::study_options(common, "calibrate-tension", "oscillation"), sigma, write_table);

@@ -21,15 +21,18 @@ void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
 
 template <int D, class Kernel>
 void continuity_along_drift(IndexRange range, const NeighbourList& list, const Kernel& W,
-                            double list_radius, double dt, double wall_density_floor,
+                            double list_radius, double dt, double wall_density_floor, bool cached,
                             std::span<const Kind> kind, std::span<const Vec<D>> position,
                             std::span<const Vec<D>> velocity, std::span<const double> mass,
-                            std::span<double> density) {
+                            std::span<double> pair_kernel, std::span<double> density) {
   gather_pairs<double, D>(
       range, list, Segment::Near, list_radius, position, every_particle,
-      [&](double& increment, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const Vec<D> xij_before = xij - dt * (velocity[i] - velocity[j]);
-        increment += mass[j] * (W.W(std::sqrt(r2)) - W.W(xij_before.norm()));
+      [&](double& increment, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2, std::size_t entry) {
+        const double before =
+            cached ? pair_kernel[entry] : W.W((xij - dt * (velocity[i] - velocity[j])).norm());
+        const double after = W.W(std::sqrt(r2));
+        pair_kernel[entry] = after;
+        increment += mass[j] * (after - before);
       },
       [&](std::size_t i, double increment) {
         if (kind[i] == Kind::Removed) return;
@@ -43,9 +46,10 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
                                  std::span<const Vec<D>>, std::span<const Vec<D>>,              \
                                  std::span<const double>, std::span<double>);                \
   template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
-                                             double, double, std::span<const Kind>,              \
+                                             double, double, bool, std::span<const Kind>,        \
                                              std::span<const Vec<D>>, std::span<const Vec<D>>,   \
-                                             std::span<const double>, std::span<double>);
+                                             std::span<const double>, std::span<double>,         \
+                                             std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

@@ -24,8 +24,11 @@ double Tait::internal_energy(double rho) const {
 }
 
 void equation_of_state(IndexRange range, const Tait& eos, std::span<const double> density,
-                       std::span<double> pressure) {
-  for (std::size_t i = range.begin; i < range.end; ++i) pressure[i] = eos.pressure(density[i]);
+                       std::span<double> pressure, std::span<double> pressure_over_density2) {
+  for (std::size_t i = range.begin; i < range.end; ++i) {
+    pressure[i] = eos.pressure(density[i]);
+    pressure_over_density2[i] = pressure[i] / (density[i] * density[i]);
+  }
 }
 
 }  // namespace sph::engine

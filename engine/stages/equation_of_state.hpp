@@ -15,7 +15,9 @@ struct Tait {
   double internal_energy(double rho) const;
 };
 
+// Also writes p/ρ², the factor the momentum equation (eq. 2) takes per particle, so the pair
+// loops do not divide.
 void equation_of_state(IndexRange range, const Tait& eos, std::span<const double> density,
-                       std::span<double> pressure);
+                       std::span<double> pressure, std::span<double> pressure_over_density2);
 
 }  // namespace sph::engine

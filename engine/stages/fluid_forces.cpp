@@ -11,15 +11,14 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, std::span<const Kind> kind,
                   std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density,
-                  std::span<const double> pressure, std::span<Vec<D>> acceleration) {
+                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration) {
   gather_pairs<Vec<D>, D>(
       range, list, Segment::FluidNear, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
         const double F = gradient_factor(W, r2);
-        const double rho_i = density[i], rho_j = density[j];
-        a += pressure_term(mass[j], pressure[i] / (rho_i * rho_i), pressure[j] / (rho_j * rho_j), F) * xij;
-        a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, rho_i, rho_j, viscosity.eta2) *
+        a += pressure_term(mass[j], pressure_over_density2[i], pressure_over_density2[j], F) * xij;
+        a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, density[i], density[j], viscosity.eta2) *
              (velocity[i] - velocity[j]);
       },
       [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });

@@ -17,6 +17,6 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, std::span<const Kind> kind,
                   std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density,
-                  std::span<const double> pressure, std::span<Vec<D>> acceleration);
+                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration);
 
 }  // namespace sph::engine

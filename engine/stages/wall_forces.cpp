@@ -21,11 +21,9 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  const WallFriction& friction, std::span<const Kind> kind,
                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                  std::span<const double> mass, std::span<const double> density,
-                 std::span<const double> pressure, std::span<Vec<D>> acceleration,
+                 std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate) {
-  auto push_only = [&](std::size_t k) {
-    return std::max(pressure[k], 0.0) / (density[k] * density[k]);
-  };
+  auto push_only = [&](std::size_t k) { return std::max(pressure_over_density2[k], 0.0); };
   gather_pairs<WallSum<D>, D>(
       range, list, Segment::WallNear, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },

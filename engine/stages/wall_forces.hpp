@@ -25,7 +25,7 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  const WallFriction& friction, std::span<const Kind> kind,
                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                  std::span<const double> mass, std::span<const double> density,
-                 std::span<const double> pressure, std::span<Vec<D>> acceleration,
+                 std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate);
 
 }  // namespace sph::engine

@@ -8,31 +8,34 @@
 namespace sph::scenarios {
 
 double DampedCosine::value(double t) const {
-  return offset + amplitude * std::exp(-damping * t) * std::cos(omega * t + phase);
+  return offset + std::exp(-damping * t) * (decaying_offset + amplitude * std::cos(omega * t + phase));
 }
 
 namespace {
 struct LinearPart {
-  double c, A, B, sse;
+  double c, d, A, B, sse;
 };
 
+Eigen::Vector4d basis(double t, double omega, double beta) {
+  const double e = std::exp(-beta * t);
+  return {1.0, e, e * std::cos(omega * t), e * std::sin(omega * t)};
+}
+
 LinearPart solve_linear(const std::vector<double>& t, const std::vector<double>& y, double omega, double beta) {
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const double e = std::exp(-beta * t[k]);
-    const Eigen::Vector3d basis(1.0, e * std::cos(omega * t[k]), e * std::sin(omega * t[k]));
-    normal += basis * basis.transpose();
-    rhs += basis * y[k];
+    const Eigen::Vector4d b = basis(t[k], omega, beta);
+    normal += b * b.transpose();
+    rhs += b * y[k];
   }
-  const Eigen::Vector3d x = normal.ldlt().solve(rhs);
+  const Eigen::Vector4d x = normal.ldlt().solve(rhs);
   double sse = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const double e = std::exp(-beta * t[k]);
-    const double r = y[k] - (x[0] + e * (x[1] * std::cos(omega * t[k]) + x[2] * std::sin(omega * t[k])));
+    const double r = y[k] - basis(t[k], omega, beta).dot(x);
     sse += r * r;
   }
-  return {x[0], x[1], x[2], sse};
+  return {x[0], x[1], x[2], x[3], sse};
 }
 }  // namespace
 
@@ -44,7 +47,8 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<d
   for (int i = 0; i <= omega_steps; ++i) {
     const double omega = omega_min * std::pow(omega_max / omega_min, static_cast<double>(i) / omega_steps);
     for (int j = 0; j <= beta_steps; ++j) {
-      const double beta = 0.5 * omega * j * j / (beta_steps * beta_steps);  // denser near 0
+      // Denser near 0, never 0 itself: there the decaying and constant offsets coincide.
+      const double beta = 0.5 * omega * (j + 0.1) * (j + 0.1) / (beta_steps * beta_steps);
       const double sse = solve_linear(t, y, omega, beta).sse;
       if (sse < best) best = sse, best_omega = omega, best_beta = beta;
     }
@@ -53,7 +57,8 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<d
   for (int iteration = 0; iteration < 200 && step_omega > 1e-9 * best_omega; ++iteration) {
     bool improved = false;
     for (const auto [dw, db] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
-      const double omega = best_omega + dw * step_omega, beta = std::max(0.0, best_beta + db * step_beta);
+      const double omega = best_omega + dw * step_omega;
+      const double beta = std::max(1e-4 * best_omega, best_beta + db * step_beta);
       const double sse = solve_linear(t, y, omega, beta).sse;
       if (sse < best) best = sse, best_omega = omega, best_beta = beta, improved = true;
     }
@@ -65,6 +70,7 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<d
   for (double v : y) total += (v - mean) * (v - mean);
   DampedCosine fit;
   fit.offset = lin.c;
+  fit.decaying_offset = lin.d;
   fit.amplitude = std::hypot(lin.A, lin.B);
   fit.phase = std::atan2(-lin.B, lin.A);  // A cos + B sin = a cos(ωt + φ)
   fit.damping = best_beta;

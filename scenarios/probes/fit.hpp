@@ -6,14 +6,16 @@
 namespace sph::scenarios {
 
 struct DampedCosine {
-  double offset, amplitude, damping, omega, phase;  // c + a e^{−βt} cos(ωt + φ); β, ω in 1/s
+  // c + e^{−βt} (d + a cos(ωt + φ)); β, ω in 1/s. The decaying offset d absorbs a drop's slow
+  // relaxation towards round, which otherwise biases ω (measured: by 2-3% in 3D).
+  double offset, decaying_offset, amplitude, damping, omega, phase;
   double rms_residual;                              // of the fit
   double r_squared;
   double value(double t) const;
 };
 
-// Least-squares fit of c + e^{−βt} (A cos ωt + B sin ωt) to (t, y). The model is linear in c, A,
-// B: they are solved exactly for each (ω, β), which are found by a grid search over
+// Least-squares fit of c + e^{−βt} (d + A cos ωt + B sin ωt) to (t, y). The model is linear in c,
+// d, A, B: they are solved exactly for each (ω, β), which are found by a grid search over
 // [omega_min, omega_max] × [0, omega_max/2] and then refined by shrinking-step coordinate search.
 DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y, double omega_min,
                                double omega_max);

@@ -17,13 +17,13 @@ class DropOnWall final : public SceneBase<DropOnWall> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("drop-on-wall");
-    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 5e-3, 0.05e-3});
+    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 5e-3, 0.05e-3, dim});
     declare_fluid(p, 0.072);
     declare_drop(p, 1e-3, 0.1e-3);
     p.define("gravity", "9.81");
     p.define("nu_wall", "1e-2");
     p.define("wall_drag", "implicit");
-    p.define("wall_layers", "3");
+    p.define("wall_layers", "auto");
     p.define("adhesion", "0");
     return p;
   }
@@ -31,7 +31,7 @@ class DropOnWall final : public SceneBase<DropOnWall> {
   SceneSetup<D> build(ParamSet& p) const {
     DropScene s = resolve_drop_scene(p, D, std::sqrt(2.0 * p.real("gravity") * 1e-3) + 0.1);
     const double dx = s.res.dx;
-    const Wall<D> wall{0.0, engine::Vec<D>::Zero(), 2.0 * s.radius, static_cast<int>(p.integer("wall_layers"))};
+    const Wall<D> wall{0.0, engine::Vec<D>::Zero(), 2.0 * s.radius, wall_layers(p, s.model.narrow_support(), dx)};
     engine::Vec<D> centre = engine::Vec<D>::Zero();
     centre[D - 1] = wall.surface + s.radius + dx;  // a spacing above the surface: it settles onto it
     SceneSetup<D> setup;

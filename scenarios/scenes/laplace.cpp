@@ -16,7 +16,7 @@ class Laplace final : public SceneBase<Laplace> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("laplace");
-    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 4e-3, 0.05e-3});
+    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 4e-3, 0.05e-3, dim});
     declare_fluid(p, 0.072);
     declare_drop(p, 2.18e-3, 0.2e-3);  // d0: the largest drop
     p.set("tension_diagnostics", "true");

@@ -11,5 +11,6 @@ std::unique_ptr<Scene> make_drop_on_wall();
 std::unique_ptr<Scene> make_oscillation();
 std::unique_ptr<Scene> make_laplace();
 std::unique_ptr<Scene> make_square();
+std::unique_ptr<Scene> make_impact();
 
 }  // namespace sph::scenarios

@@ -1,0 +1,96 @@
+#include "wall_viscosity.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/csv.hpp"
+#include "impact_cases.hpp"
+#include "scenarios/parameters.hpp"
+
+namespace sph::studies {
+
+namespace {
+// φ_max is found to 0.3% of the experiment's 1.30: a third of the 1% Table 1 asks for.
+constexpr double phi_tolerance = 0.004;
+const Overrides until_phi_max{{"run_until", "phi_max"}, {"frame_every", "0"}};
+}  // namespace
+
+int calibrate_wall_viscosity(const StudyOptions& options, double target_phi) {
+  if (!(target_phi > 0.5 && target_phi < 10.0))
+    throw scenarios::BadInput("--target-phi must be in (0.5, 10)");
+  check_study(options, "impact");
+  const WallViscosityFit fit = fit_wall_viscosity(options, target_phi, phi_tolerance, until_phi_max, "");
+  write_runs(fit.runs, options.out / "wall_viscosity_calibration.csv");
+  const nlohmann::json summary = {{"target_phi_max", target_phi}, {"nu_wall", fit.nu_wall},
+                                  {"phi_max", fit.phi_max}, {"converged", fit.converged},
+                                  {"verdict", fit.verdict}, {"runs", fit.runs.size()}};
+  engine::io::write_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  fmt::print("{:<8} {:>14} {:>9} {:>12}\n", "run", "nu_wall m2/s", "phi_max", "t_phi_max ms");
+  for (const auto& r : fit.runs) fmt::print("{:<8} {:>14.5g} {:>9.4f} {:>12.2f}\n", r.name, r.nu_wall, r.phi_max, r.t_phi_max_ms);
+  fmt::print("{}\n", fit.verdict);
+  return 0;
+}
+
+int study_wall_viscosity(const StudyOptions& options) {
+  check_study(options, "impact");
+  const std::vector<double> viscosities{1e-2, 1e-4, 1e-6};
+  std::vector<ImpactOutcome> runs;
+  for (double nu : viscosities) {
+    Overrides o = until_phi_max;
+    o.emplace_back("nu_wall", format_number(nu));
+    runs.push_back(run_impact(options, fmt::format("nu_wall_{:g}", nu), o));
+    if (runs.back().failed) throw std::runtime_error("impact run failed: " + runs.back().failure);
+  }
+  // The curves on a common time axis: each run's samples at the first run's times.
+  const auto& t = runs.front().t_ms;
+  auto phi_at = [](const ImpactOutcome& r, double time) {
+    const auto it = std::lower_bound(r.t_ms.begin(), r.t_ms.end(), time);
+    if (it == r.t_ms.end()) return r.phi.back();
+    return r.phi[static_cast<std::size_t>(it - r.t_ms.begin())];
+  };
+  engine::io::CsvTable curves({"t_ms", "phi_nu_1e-2", "phi_nu_1e-4", "phi_nu_1e-6"});
+  double max_gap_below_one = 0.0, t_first_one = 1e30;
+  for (double time : t) {
+    std::vector<double> row{time};
+    bool all_below_one = true;
+    for (const auto& r : runs) {
+      row.push_back(phi_at(r, time));
+      all_below_one = all_below_one && row.back() < 1.0;
+    }
+    curves.add_row(row);
+    if (!all_below_one) t_first_one = std::min(t_first_one, time);
+    if (all_below_one && time < t_first_one) {
+      const auto [mn, mx] = std::minmax_element(row.begin() + 1, row.end());
+      max_gap_below_one = std::max(max_gap_below_one, *mx - *mn);
+    }
+  }
+  curves.write(options.out / "wall_viscosity.csv");
+
+  // The paper's three claims, each decided by a number.
+  const bool coincide = max_gap_below_one < 0.02;
+  const bool ordered = runs[0].phi_max < runs[1].phi_max && runs[1].phi_max < runs[2].phi_max;
+  double t_min = 1e30, t_max = 0, t_mean = 0;
+  for (const auto& r : runs) t_min = std::min(t_min, r.t_phi_max_ms), t_max = std::max(t_max, r.t_phi_max_ms), t_mean += r.t_phi_max_ms / runs.size();
+  const double t_spread = (t_max - t_min) / t_mean;
+  const bool time_fixed = t_spread < 0.1;
+  const std::vector<std::string> verdicts{
+      fmt::format("1. curves coincide while phi < 1: {} (largest gap {:.4f} in phi before the first reaches 1 at "
+                  "{:.2f} ms; holds if < 0.02)", coincide ? "holds" : "does not hold", max_gap_below_one, t_first_one),
+      fmt::format("2. larger nu' gives smaller phi_max: {} (phi_max {:.4f}, {:.4f}, {:.4f} for nu' = 1e-2, 1e-4, "
+                  "1e-6 m^2/s)", ordered ? "holds" : "does not hold", runs[0].phi_max, runs[1].phi_max, runs[2].phi_max),
+      fmt::format("3. the time of phi_max barely moves: {} ({:.2f}, {:.2f}, {:.2f} ms: spread {:.1f}% of the mean; "
+                  "holds if < 10%)", time_fixed ? "holds" : "does not hold", runs[0].t_phi_max_ms, runs[1].t_phi_max_ms,
+                  runs[2].t_phi_max_ms, 100 * t_spread)};
+  nlohmann::json summary = {{"verdicts", verdicts}, {"claims_hold", {coincide, ordered, time_fixed}}};
+  for (const auto& r : runs)
+    summary["runs"].push_back({{"nu_wall", r.nu_wall}, {"phi_max", r.phi_max}, {"t_phi_max_ms", r.t_phi_max_ms}});
+  engine::io::write_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  for (const auto& v : verdicts) fmt::print("{}\n", v);
+  make_plot("plot_wall_viscosity.py", {options.out.string()});
+  return 0;
+}
+
+}  // namespace sph::studies

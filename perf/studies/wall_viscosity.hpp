@@ -1,0 +1,12 @@
+#pragma once
+// The wall-viscosity commands: `calibrate wall-viscosity --target-phi X` (the ν' that gives
+// φ_max = X) and `study wall-viscosity` (the paper's Fig. 4: ν' ∈ {1e-2, 1e-4, 1e-6} m²/s and a
+// verdict on each of its three claims).
+#include "study_runner.hpp"
+
+namespace sph::studies {
+
+int calibrate_wall_viscosity(const StudyOptions& options, double target_phi);
+int study_wall_viscosity(const StudyOptions& options);
+
+}  // namespace sph::studies

@@ -1,0 +1,141 @@
+#include "impact_probe.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "engine/diagnostics.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/csv.hpp"
+
+namespace sph::scenarios {
+
+namespace {
+constexpr std::array<double, 5> paper_instants{0.0, 2e-3, 4.5e-3, 9.5e-3, 14.8e-3};  // s after contact
+constexpr double liftoff_confirmation = 0.2e-3;  // s without contact before lift-off is declared
+}  // namespace
+
+template <int D>
+void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const double t = sim.time();
+  // Contact particles' lateral coordinates about the impact axis: count, first and second moments,
+  // and extremes (the axis itself moves in an oblique impact, hence the first moment).
+  std::size_t contact = 0;
+  engine::Vec<D> sum = engine::Vec<D>::Zero(), sum2 = engine::Vec<D>::Zero();
+  double lo = 1e30, hi = -1e30;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != engine::Kind::Fluid) continue;
+    const double height = p.position[i][D - 1] - config_.wall_surface;
+    if (height >= config_.contact_height) continue;
+    ++contact;
+    lowest_in_contact_ = std::min(lowest_in_contact_, height);
+    engine::Vec<D> lateral = p.position[i] - config_.axis;
+    lateral[D - 1] = 0.0;
+    sum += lateral;
+    sum2 += lateral.cwiseAbs2();
+    if constexpr (D == 2) lo = std::min(lo, lateral[0]), hi = std::max(hi, lateral[0]);
+    else hi = std::max(hi, lateral.norm());
+  }
+  double phi = 0.0, phi_extent = 0.0;
+  if (contact > 0) {
+    const engine::Vec<D> mean = sum / contact;
+    const double spread = (sum2 / contact - mean.cwiseAbs2()).sum();  // Σ_d variance
+    const double width = D == 2 ? std::sqrt(12.0 * std::max(spread, 0.0)) : 2.0 * std::sqrt(2.0 * std::max(spread, 0.0));
+    phi = (width + config_.dx) / config_.d0;
+    phi_extent = (D == 2 ? hi - lo + config_.dx : 2.0 * (hi - std::hypot(mean[0], mean[1])) + config_.dx) / config_.d0;
+  }
+
+  const engine::Energy e = engine::energy(sim);
+  if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
+  const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
+  const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
+  rows_.push_back({t, phi, phi_extent, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1], e.kinetic,
+                   e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.gravity,
+                   initial_total_ - e.total()});
+
+  if (contact > 0) {
+    if (!contact_start_) contact_start_ = t;
+    last_contact_ = t;
+    if (phi > phi_max_) phi_max_ = phi, t_phi_max_ = t;
+    // The contact line recedes: switch the wall viscosity once (spreading → recoil).
+    if (!switched_ && phi < 0.98 * phi_max_) {
+      switched_ = t;
+      sim.set_wall_viscosity(config_.nu_recoil);
+    }
+  } else if (contact_start_ && !liftoff_ && t - *last_contact_ >= liftoff_confirmation) {
+    liftoff_ = *last_contact_;
+  }
+  if (contact_start_ && next_snapshot_ < paper_instants.size() &&
+      t - *contact_start_ >= paper_instants[next_snapshot_] - 1e-12) {
+    std::vector<engine::Vec<D>> fluid;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == engine::Kind::Fluid) fluid.push_back(p.position[i]);
+    snapshots_.emplace_back(paper_instants[next_snapshot_], std::move(fluid));
+    ++next_snapshot_;
+  }
+}
+
+template <int D>
+bool ImpactProbe<D>::finished(const engine::Simulation<D>& sim) const {
+  using Until = typename Config::Until;
+  if (config_.until == Until::PhiMax) return switched_ && sim.time() - *switched_ >= 0.5e-3;
+  if (config_.until == Until::Liftoff) return liftoff_ && sim.time() - *liftoff_ >= 1e-3;
+  return false;
+}
+
+template <int D>
+void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& summary) const {
+  const double t0 = contact_start_.value_or(0.0);
+  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J",
+                              "surface_J", "internal_J", "gravity_J", "dissipated_J"});
+  for (const auto& r : rows_)
+    table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, static_cast<double>(r.contact), r.com_height, r.com_vertical_velocity,
+                   r.kinetic, r.surface, r.internal, r.gravity, r.dissipated});
+  table.write(out / "phi.csv");
+
+  std::filesystem::create_directories(out / "snapshots");
+  for (const auto& [instant, points] : snapshots_) {
+    std::string text = D == 2 ? "x_m,z_m\n" : "x_m,y_m,z_m\n";
+    for (const auto& x : points) {
+      for (int d = 0; d < D; ++d) text += fmt::format("{}{:.6e}", d ? "," : "", x[d]);
+      text += "\n";
+    }
+    engine::io::write_atomically(out / "snapshots" / fmt::format("t_{:05.2f}ms.csv", 1e3 * instant), text);
+  }
+
+  const auto ms = [&](std::optional<double> t) -> nlohmann::json {
+    return t ? nlohmann::json(1e3 * (*t - t0)) : nlohmann::json(nullptr);
+  };
+  summary["phi_max"] = phi_max_;
+  summary["t_phi_max_ms"] = contact_start_ ? nlohmann::json(1e3 * (t_phi_max_ - t0)) : nlohmann::json(nullptr);
+  summary["contact_time_ms"] = ms(liftoff_);
+  nlohmann::json impact = {
+      {"contact_started_at_s", contact_start_ ? nlohmann::json(*contact_start_) : nlohmann::json(nullptr)},
+      {"contact_height_m", config_.contact_height},
+      {"lowest_fluid_height_in_contact_m", contact_start_ ? nlohmann::json(lowest_in_contact_) : nlohmann::json(nullptr)},
+      {"wall_viscosity_spreading_m2_per_s", config_.nu_spread},
+      {"wall_viscosity_recoil_m2_per_s", config_.nu_recoil},
+      {"wall_viscosity_switch_ms", ms(switched_)},
+      {"paper", {{"phi_max", 1.30}, {"t_phi_max_ms", 4.5}, {"contact_time_ms", 14.8}}},
+  };
+  if (liftoff_ && !rows_.empty()) {
+    const Row& last = rows_.back();
+    impact["rebound"] = {{"final_com_height_m", last.com_height},
+                         {"final_com_vertical_velocity_m_per_s", last.com_vertical_velocity},
+                         {"restitution", last.com_vertical_velocity / config_.v0}};
+  }
+  if (!rows_.empty()) {
+    const Row& first = rows_.front();
+    impact["energy_J"] = {{"initial_kinetic", first.kinetic}, {"final_kinetic", rows_.back().kinetic},
+                          {"final_surface", rows_.back().surface}, {"final_dissipated", rows_.back().dissipated}};
+  }
+  summary["impact"] = impact;
+}
+
+template class ImpactProbe<2>;
+template class ImpactProbe<3>;
+
+}  // namespace sph::scenarios

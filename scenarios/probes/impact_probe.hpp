@@ -1,0 +1,68 @@
+#pragma once
+// Probe: a drop impact on a wall. At every sample:
+//  - contact: fluid particles whose centre is less than `contact_height` above the wall surface
+//    (h + dx/2: a drop resting on this wall rides 0.86 h (2D, h/dx = 2) to 1.0 h (3D, h/dx = 1.3)
+//    above it, measured on drop-on-wall; half a spacing more absorbs its fluctuation). t = 0 is
+//    the first contact.
+//  - φ = wetted diameter / d0, from the second moment of the contact particles' positions across
+//    the wall: a disc of radius a has ⟨r²⟩ = a²/2, a segment of length L has variance L²/12; half a
+//    spacing is added at each edge (a particle stands for a cell of width dx). It uses every contact
+//    particle, so it moves smoothly; the extreme particle's reach (φ_extent, also written) jumps by
+//    up to dx/d0 as rim particles enter and leave the contact zone.
+//  - the wall-viscosity rule: ν' = nu_spread until the contact line recedes (φ below 98% of its
+//    maximum so far), nu_recoil from then on.
+//  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
+//    the rebound: centre-of-mass height and vertical speed after lift-off.
+//  - energy budget: kinetic, surface (change of the cohesion pair potential, plus σ A0 of the
+//    initial sphere/disc), internal, gravity, and dissipated (what the total has lost).
+// Writes phi.csv and, at the paper's instants (0, 2, 4.5, 9.5, 14.8 ms after contact), the
+// fluid particles' positions in snapshots/ for plots.
+#include <optional>
+#include <vector>
+
+#include "scenarios/scene.hpp"
+
+namespace sph::scenarios {
+
+template <int D>
+class ImpactProbe final : public Probe<D> {
+ public:
+  struct Config {
+    double d0, dx, wall_surface, contact_height;  // m
+    engine::Vec<D> axis;                           // a point on the impact axis (its last coordinate unused)
+    double nu_spread, nu_recoil;                   // m²/s
+    double v0;                                     // m/s
+    double initial_surface_energy;                 // σ A0, J (per unit depth in 2D)
+    enum class Until { End, PhiMax, Liftoff } until = Until::End;  // end the run at t_end, once the
+                                                   // contact line has receded for 0.5 ms, or 1 ms after lift-off
+  };
+  explicit ImpactProbe(const Config& config) : config_(config) {}
+  void sample(engine::Simulation<D>& sim) override;
+  bool finished(const engine::Simulation<D>& sim) const override;
+  void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+
+  struct Row {
+    double t;  // s since the start of the run
+    double phi, phi_extent;
+    std::size_t contact;
+    double com_height, com_vertical_velocity;
+    double kinetic, surface, internal, gravity, dissipated;
+  };
+  const std::vector<Row>& rows() const { return rows_; }
+  std::optional<double> contact_start() const { return contact_start_; }
+  std::optional<double> liftoff() const { return liftoff_; }
+
+ private:
+  Config config_;
+  std::vector<Row> rows_;
+  std::optional<double> contact_start_, last_contact_, liftoff_, switched_;
+  double phi_max_ = 0.0, t_phi_max_ = 0.0;
+  double initial_total_ = 0.0, initial_cohesion_ = 0.0, lowest_in_contact_ = 1e30;
+  std::vector<std::pair<double, std::vector<engine::Vec<D>>>> snapshots_;
+  std::size_t next_snapshot_ = 0;
+};
+
+extern template class ImpactProbe<2>;
+extern template class ImpactProbe<3>;
+
+}  // namespace sph::scenarios
