@@ -63,6 +63,7 @@ endif()
 file(GLOB SPH_CLI_SOURCES CONFIGURE_DEPENDS engine/cli/*.cpp)
 add_executable(sphdrop ${SPH_CLI_SOURCES})
 target_link_libraries(sphdrop PRIVATE sph_scenarios ${SPH_STUDIES} CLI11::CLI11)
+target_compile_definitions(sphdrop PRIVATE SPHDROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(sphdrop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

@@ -1,10 +1,28 @@
 #include "wall.hpp"
 
+#include "adhesion.hpp"
+
 #include <spdlog/fmt/fmt.h>
 
 #include <cmath>
 
 namespace sph::scenarios {
+
+void declare_wall(ParamSet& p) {
+  p.define("gravity", "9.81");
+  p.define("nu_wall", "1e-2");
+  p.define("wall_drag", "implicit");
+  p.define("wall_layers", "auto");
+  p.define("adhesion", "0");
+}
+
+void apply_wall(const ParamSet& p, engine::Model& m) {
+  m.wall = true;
+  m.gravity = p.real("gravity");
+  m.wall_viscosity = p.real("nu_wall");
+  m.wall_drag = p.choice("wall_drag") == "explicit" ? engine::WallDrag::Explicit : engine::WallDrag::Implicit;
+  Adhesion{p.real("adhesion")}.apply(m);
+}
 
 int wall_layers(ParamSet& p, double support, double dx) {
   const int needed = static_cast<int>(std::ceil(support / dx - 1e-9));

@@ -4,6 +4,7 @@
 // pressure but never move). The surface is half a spacing above the top layer, where a fluid
 // lattice resting on it would end. It covers a square (3D) or segment (2D) of half-width
 // `half_width` about `centre`: only the area the drop can reach.
+#include "engine/model.hpp"
 #include "engine/particles.hpp"
 #include "parameters.hpp"
 
@@ -16,6 +17,12 @@ struct Wall {
   double half_width;               // m
   int layers = 3;
 };
+
+// The parameters every wall scene reads: gravity, nu_wall, wall_drag, wall_layers, adhesion.
+void declare_wall(ParamSet& params);
+// Switches the wall on in the model (after the fluid is applied): its friction ν' and drag
+// integration, gravity, and the adhesion force.
+void apply_wall(const ParamSet& params, engine::Model& model);
 
 // The wall_layers parameter: "auto" is as many layers as the kernel support is deep (a fluid
 // particle at the surface then sees a full kernel of wall); an explicit value must reach as deep.

@@ -8,3 +8,6 @@ target_compile_definitions(sphdrop_tests PRIVATE
 add_dependencies(sphdrop_tests sphdrop)
 include(doctest)
 doctest_discover_tests(sphdrop_tests)
+
+# The plot scripts (perf/plots/), run on synthetic outputs with Debian's python3-matplotlib.
+add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plots.sh ${CMAKE_SOURCE_DIR})

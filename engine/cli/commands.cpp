@@ -3,7 +3,11 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <toml++/toml.h>
 
@@ -74,6 +78,14 @@ SceneRequest resolve_request(const CommonOptions& options) {
     request.params.set(key, value);
   }
   return request;
+}
+
+int plot_command(const std::string& folder) {
+  if (!std::filesystem::is_directory(folder)) throw BadInput(fmt::format("plot: no output folder {}", folder));
+  const std::string command =
+      fmt::format("/usr/bin/python3 '{}/perf/plots/plot_run.py' '{}'", SPHDROP_SOURCE_DIR, folder);
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
 studies::StudyOptions study_options(const CommonOptions& options, const std::string& name, const std::string& scene) {

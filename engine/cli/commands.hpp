@@ -30,6 +30,8 @@ int guarded(const std::function<int()>& command);
 int list_scenes(std::ostream& out);
 int print_graph(const CommonOptions& options, std::ostream& out);
 int run_command(const CommonOptions& options);
+// Runs perf/plots/plot_run.py on an output folder; its exit code.
+int plot_command(const std::string& folder);
 
 // The scene, its dimension and its parameters from --dim, --config and --set.
 struct SceneRequest {

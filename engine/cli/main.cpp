@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   study->add_option("name", study_name, "wall-viscosity")->required()->check(CLI::IsMember({"wall-viscosity"}));
   add_scene_options(study);
 
+  auto* plot = app.add_subcommand("plot", "turn an output folder into PNGs (perf/plots/plot_run.py)");
+  std::string plot_folder;
+  plot->add_option("folder", plot_folder, "an output folder of sphdrop run")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
     return cli::guarded([&] { return studies::sweep_table1(cli::study_options(common, "table1", "impact")); });
   if (study->parsed())
     return cli::guarded([&] { return studies::study_wall_viscosity(cli::study_options(common, study_name, "impact")); });
+  if (plot->parsed()) return cli::guarded([&] { return cli::plot_command(plot_folder); });
   if (tension->parsed())
     return cli::guarded([&] {
       return studies::calibrate_tension(cli::study_options(common, "calibrate-tension", "oscillation"), sigma, write_table);

@@ -21,32 +21,43 @@ template <int D>
 void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const double t = sim.time();
-  // Contact particles' lateral coordinates about the impact axis: count, first and second moments,
-  // and extremes (the axis itself moves in an oblique impact, hence the first moment).
-  std::size_t contact = 0;
-  engine::Vec<D> sum = engine::Vec<D>::Zero(), sum2 = engine::Vec<D>::Zero();
-  double lo = 1e30, hi = -1e30;
+  // Contact particles: their lateral offsets from the impact axis, and the patch's centre.
+  std::vector<engine::Vec<D>> lateral;
+  engine::Vec<D> centre = engine::Vec<D>::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
     const double height = p.position[i][D - 1] - config_.wall_surface;
     if (height >= config_.contact_height) continue;
-    ++contact;
     lowest_in_contact_ = std::min(lowest_in_contact_, height);
-    engine::Vec<D> lateral = p.position[i] - config_.axis;
-    lateral[D - 1] = 0.0;
-    sum += lateral;
-    sum2 += lateral.cwiseAbs2();
-    if constexpr (D == 2) lo = std::min(lo, lateral[0]), hi = std::max(hi, lateral[0]);
-    else hi = std::max(hi, lateral.norm());
+    engine::Vec<D> offset = p.position[i] - config_.axis;
+    offset[D - 1] = 0.0;
+    lateral.push_back(offset);
+    centre += offset;
   }
+  const std::size_t contact = lateral.size();
   double phi = 0.0, phi_extent = 0.0;
   if (contact > 0) {
-    const engine::Vec<D> mean = sum / contact;
-    const double spread = (sum2 / contact - mean.cwiseAbs2()).sum();  // Σ_d variance
-    const double width = D == 2 ? std::sqrt(12.0 * std::max(spread, 0.0)) : 2.0 * std::sqrt(2.0 * std::max(spread, 0.0));
-    phi = (width + config_.dx) / config_.d0;
-    phi_extent = (D == 2 ? hi - lo + config_.dx : 2.0 * (hi - std::hypot(mean[0], mean[1])) + config_.dx) / config_.d0;
+    centre /= static_cast<double>(contact);
+    constexpr int sectors = D == 2 ? 2 : 16;
+    std::array<double, sectors> reach{};
+    for (const auto& offset : lateral) {
+      const engine::Vec<D> r = offset - centre;
+      int sector;
+      if constexpr (D == 2) sector = r[0] < 0 ? 0 : 1;
+      else sector = std::min(sectors - 1, static_cast<int>((std::atan2(r[1], r[0]) + M_PI) / (2 * M_PI) * sectors));
+      reach[sector] = std::max(reach[sector], r.norm());
+    }
+    double mean_reach = 0.0;
+    for (double r : reach) mean_reach += r / sectors;
+    phi = (2.0 * mean_reach + config_.dx) / config_.d0;
+    phi_extent = (2.0 * *std::max_element(reach.begin(), reach.end()) + config_.dx) / config_.d0;
   }
+  // The running mean over the last 5 samples belongs to the middle sample's time.
+  recent_phi_.emplace_back(t, phi);
+  if (recent_phi_.size() > 5) recent_phi_.erase(recent_phi_.begin());
+  double smooth_phi = 0.0;
+  for (const auto& [time, value] : recent_phi_) smooth_phi += value / recent_phi_.size();
+  const double smooth_t = recent_phi_[recent_phi_.size() / 2].first;
 
   const engine::Energy e = engine::energy(sim);
   if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
@@ -59,9 +70,9 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   if (contact > 0) {
     if (!contact_start_) contact_start_ = t;
     last_contact_ = t;
-    if (phi > phi_max_) phi_max_ = phi, t_phi_max_ = t;
+    if (smooth_phi > phi_max_) phi_max_ = smooth_phi, t_phi_max_ = smooth_t;
     // The contact line recedes: switch the wall viscosity once (spreading → recoil).
-    if (!switched_ && phi < 0.98 * phi_max_) {
+    if (!switched_ && smooth_phi < 0.98 * phi_max_) {
       switched_ = t;
       sim.set_wall_viscosity(config_.nu_recoil);
     }

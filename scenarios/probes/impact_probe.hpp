@@ -4,11 +4,13 @@
 //    (h + dx/2: a drop resting on this wall rides 0.86 h (2D, h/dx = 2) to 1.0 h (3D, h/dx = 1.3)
 //    above it, measured on drop-on-wall; half a spacing more absorbs its fluctuation). t = 0 is
 //    the first contact.
-//  - φ = wetted diameter / d0, from the second moment of the contact particles' positions across
-//    the wall: a disc of radius a has ⟨r²⟩ = a²/2, a segment of length L has variance L²/12; half a
-//    spacing is added at each edge (a particle stands for a cell of width dx). It uses every contact
-//    particle, so it moves smoothly; the extreme particle's reach (φ_extent, also written) jumps by
-//    up to dx/d0 as rim particles enter and leave the contact zone.
+//  - φ = wetted diameter / d0. 3D: twice the contact line's mean radius, the outermost contact
+//    particle's distance from the contact patch's centre averaged over 16 azimuthal sectors, plus
+//    half a spacing (a particle stands for a cell of width dx); 2D: the contact particles' extent
+//    plus dx. It follows the contact line even when the centre of the patch lifts off (a ring
+//    contact), where moment-based widths read √3 too wide. φ_extent, the single outermost
+//    particle, is written too. φ_max and the recoil switch use φ averaged over 5 samples, so that
+//    a rim particle stepping in and out of the contact zone does not set them.
 //  - the wall-viscosity rule: ν' = nu_spread until the contact line recedes (φ below 98% of its
 //    maximum so far), nu_recoil from then on.
 //  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
@@ -56,6 +58,7 @@ class ImpactProbe final : public Probe<D> {
   Config config_;
   std::vector<Row> rows_;
   std::optional<double> contact_start_, last_contact_, liftoff_, switched_;
+  std::vector<std::pair<double, double>> recent_phi_;  // the last samples' (t, φ), for the running mean
   double phi_max_ = 0.0, t_phi_max_ = 0.0;
   double initial_total_ = 0.0, initial_cohesion_ = 0.0, lowest_in_contact_ = 1e30;
   std::vector<std::pair<double, std::vector<engine::Vec<D>>>> snapshots_;

@@ -1,6 +1,5 @@
 // Scene `drop-on-wall`: a drop resting under gravity on a superhydrophobic wall. No fluid may
 // cross the wall, and the drop settles.
-#include "scenarios/adhesion.hpp"
 #include "scenarios/drop_setup.hpp"
 #include "scenarios/probes/drop_probe.hpp"
 #include "scenarios/probes/energy_probe.hpp"
@@ -20,11 +19,7 @@ class DropOnWall final : public SceneBase<DropOnWall> {
     declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 5e-3, 0.05e-3, dim});
     declare_fluid(p, 0.072);
     declare_drop(p, 1e-3, 0.1e-3);
-    p.define("gravity", "9.81");
-    p.define("nu_wall", "1e-2");
-    p.define("wall_drag", "implicit");
-    p.define("wall_layers", "auto");
-    p.define("adhesion", "0");
+    declare_wall(p);
     return p;
   }
   template <int D>
@@ -38,11 +33,7 @@ class DropOnWall final : public SceneBase<DropOnWall> {
     setup.particles = drop_particles<D>(s, centre, engine::Vec<D>::Zero());
     add_wall<D>(setup.particles, wall, dx, s.fluid.rho0);
     setup.model = s.model;
-    setup.model.gravity = p.real("gravity");
-    setup.model.wall = true;
-    setup.model.wall_viscosity = p.real("nu_wall");
-    setup.model.wall_drag = p.choice("wall_drag") == "explicit" ? engine::WallDrag::Explicit : engine::WallDrag::Implicit;
-    Adhesion{p.real("adhesion")}.apply(setup.model);
+    apply_wall(p, setup.model);
     engine::Vec<D> lo = engine::Vec<D>::Constant(-4 * s.radius), hi = engine::Vec<D>::Constant(4 * s.radius);
     lo[D - 1] = wall.surface - (wall.layers + 2) * dx;
     hi[D - 1] = wall.surface + 6 * s.radius;

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "scenarios/adhesion.hpp"
 #include "scenarios/drop_setup.hpp"
 #include "scenarios/probes/impact_probe.hpp"
 #include "scenarios/wall.hpp"
@@ -28,12 +27,8 @@ class Impact final : public SceneBase<Impact> {
     declare_drop(p, 2.18e-3, 0.2e-3);
     p.define("v0", "0.54");
     p.define("angle", "0");
-    p.define("gravity", "9.81");
-    p.define("nu_wall", "1e-2");
+    declare_wall(p);
     p.define("nu_wall_recoil", "7e-4");
-    p.define("wall_drag", "implicit");
-    p.define("wall_layers", "auto");
-    p.define("adhesion", "0");
     p.set("escape", "remove");  // splash droplets that leave the domain are removed and counted
     p.set("frame_every", "1e-3");
     p.define("run_until", "t_end");
@@ -64,11 +59,7 @@ class Impact final : public SceneBase<Impact> {
     setup.particles = drop_particles<D>(s, centre, velocity);
     add_wall<D>(setup.particles, wall, dx, s.fluid.rho0);
     setup.model = s.model;
-    setup.model.gravity = p.real("gravity");
-    setup.model.wall = true;
-    setup.model.wall_viscosity = p.real("nu_wall");
-    setup.model.wall_drag = p.choice("wall_drag") == "explicit" ? engine::WallDrag::Explicit : engine::WallDrag::Implicit;
-    Adhesion{p.real("adhesion")}.apply(setup.model);
+    apply_wall(p, setup.model);
     engine::Vec<D> lo = engine::Vec<D>::Constant(-(half_width + d0)), hi = engine::Vec<D>::Constant(half_width + d0);
     lo[D - 1] = wall.surface - (layers + 1) * dx;
     hi[D - 1] = wall.surface + 5.0 * d0;

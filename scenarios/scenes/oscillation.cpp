@@ -36,9 +36,12 @@ class Oscillation final : public SceneBase<Oscillation> {
   }
   template <int D>
   SceneSetup<D> build(ParamSet& p) const {
+    // Rayleigh's ω for the σ asked for (not the σ a given k implies through the calibration), so
+    // that the initial velocity field, and with it the amplitude, does not depend on the
+    // calibration table: the measured period moves by 1-5% between deformations of 8% and 10%.
     const double sigma = p.real("sigma");
     DropScene s = resolve_drop_scene(p, D, 0.0);
-    const double omega = rayleigh_omega(D, 2, s.fluid.sigma, s.fluid.rho0, s.radius);
+    const double omega = rayleigh_omega(D, 2, sigma > 0 ? sigma : s.fluid.sigma, s.fluid.rho0, s.radius);
     const double A = p.real("amplitude") * omega * (D == 2 ? 1.0 : 0.5);
     SceneSetup<D> setup;
     setup.particles = drop_particles<D>(s, engine::Vec<D>::Zero(), engine::Vec<D>::Zero());
