@@ -16,7 +16,8 @@ template <int D>
 void CellListSearch<D>::build(std::span<const Vec<D>> points, double max_radius) {
   points_ = points;
   const auto [lo, hi] = bounding_box<D>(points, max_radius);
-  grid_.emplace(lo, hi, max_radius);
+  grid_.emplace(lo, hi, 0.5 * max_radius);
+  origin_ = lo;
   const std::size_t cells = grid_->cell_count();
   cell_start_.assign(cells + 1, 0);
   std::vector<std::uint32_t> cell_of(points.size());
@@ -29,36 +30,52 @@ void CellListSearch<D>::build(std::span<const Vec<D>> points, double max_radius)
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i)
     sorted_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  sorted_points_.resize(points.size());
+  for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_points_[k] = points[sorted_[k]];
 }
 
 template <int D>
-void CellListSearch<D>::neighbours(std::size_t i, double radius,
-                                   std::vector<std::uint32_t>& out) const {
+void CellListSearch<D>::neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const {
   const Vec<D>& xi = points_[i];
-  const double r2 = radius * radius;
-  const int reach = static_cast<int>(std::ceil(radius / grid_->cell_size()));
+  const double r2 = radius * radius, cell = grid_->cell_size();
+  const int reach = static_cast<int>(std::ceil(radius / cell));
   const auto home = grid_->cell_of(xi);
   const auto& dims = grid_->dims();
   std::array<int, D> lo, hi;
   for (int d = 0; d < D; ++d) lo[d] = std::max(0, home[d] - reach), hi[d] = std::min(dims[d] - 1, home[d] + reach);
 
+  // Squared distance from xi to the nearest point of cell c along axis d (0 inside its slab).
+  auto gap2 = [&](int d, int c) {
+    const double lower = origin_[d] + c * cell, upper = lower + cell;
+    const double g = xi[d] < lower ? lower - xi[d] : (xi[d] > upper ? xi[d] - upper : 0.0);
+    return g * g;
+  };
   auto scan_cell = [&](const std::array<int, D>& c) {
-    const std::size_t cell = grid_->linear(c);
-    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-      const std::uint32_t j = sorted_[k];
-      if (j == i) continue;
-      const Vec<D> xij = xi - points_[j];
-      if (xij.squaredNorm() < r2) out.push_back(j);
+    const std::size_t index = grid_->linear(c);
+    for (std::uint32_t k = cell_start_[index]; k < cell_start_[index + 1]; ++k) {
+      const double d2 = (xi - sorted_points_[k]).squaredNorm();
+      if (d2 < r2 && sorted_[k] != i) out.push_back({sorted_[k], d2});
     }
   };
   std::array<int, D> c;
   if constexpr (D == 2) {
-    for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
-      for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0]) scan_cell(c);
+    for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1]) {
+      const double g1 = gap2(1, c[1]);
+      if (g1 >= r2) continue;
+      for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
+        if (g1 + gap2(0, c[0]) < r2) scan_cell(c);
+    }
   } else {
-    for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2])
-      for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
-        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0]) scan_cell(c);
+    for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2]) {
+      const double g2 = gap2(2, c[2]);
+      if (g2 >= r2) continue;
+      for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1]) {
+        const double g1 = g2 + gap2(1, c[1]);
+        if (g1 >= r2) continue;
+        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
+          if (g1 + gap2(0, c[0]) < r2) scan_cell(c);
+      }
+    }
   }
 }
 

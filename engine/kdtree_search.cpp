@@ -38,8 +38,7 @@ void KdTreeSearch<D>::build(std::span<const Vec<D>> points, double) {
 }
 
 template <int D>
-void KdTreeSearch<D>::neighbours(std::size_t i, double radius,
-                                 std::vector<std::uint32_t>& out) const {
+void KdTreeSearch<D>::neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const {
   std::vector<std::pair<std::uint32_t, double>> found;
   const Vec<D>& xi = tree_->cloud.points[i];
   // nanoflann 1.4 with an L2 metric takes the *squared* radius, and keeps d² < radius².
@@ -47,7 +46,7 @@ void KdTreeSearch<D>::neighbours(std::size_t i, double radius,
   params.sorted = false;
   tree_->index->radiusSearch(xi.data(), radius * radius, found, params);
   for (const auto& [j, d2] : found)
-    if (j != i) out.push_back(j);
+    if (j != i) out.push_back({j, d2});
 }
 
 template <int D>

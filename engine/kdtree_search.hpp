@@ -13,7 +13,7 @@ class KdTreeSearch final : public NeighbourSearch<D> {
   KdTreeSearch();
   ~KdTreeSearch() override;
   void build(std::span<const Vec<D>> points, double max_radius) override;
-  void neighbours(std::size_t i, double radius, std::vector<std::uint32_t>& out) const override;
+  void neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const override;
 
  private:
   struct Tree;

@@ -25,7 +25,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   const double narrow2 = narrow_radius * narrow_radius;
   const std::size_t blocks = (n + block_size - 1) / block_size;
   std::vector<Block> local(blocks);
-  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> scratch;
+  tbb::enumerable_thread_specific<std::vector<Neighbour>> scratch;
 
   // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
   // the points, not on which thread builds it).
@@ -40,17 +40,16 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       if (kind[i] == Kind::Removed) continue;
       found.clear();
       search.neighbours(i, query_radius, found);
-      auto near = [&](std::uint32_t j) { return (x[i] - x[j]).squaredNorm() < narrow2; };
       if (kind[i] == Kind::Fluid)
-        for (std::uint32_t j : found)
-          if (kind[j] == Kind::Wall && near(j)) blk.index.push_back(j);
+        for (const auto& [j, d2] : found)
+          if (kind[j] == Kind::Wall && d2 < narrow2) blk.index.push_back(j);
       row.fluid_begin = blk.index.size();
-      for (std::uint32_t j : found)
-        if (kind[j] == Kind::Fluid && near(j)) blk.index.push_back(j);
+      for (const auto& [j, d2] : found)
+        if (kind[j] == Kind::Fluid && d2 < narrow2) blk.index.push_back(j);
       row.wide_begin = blk.index.size();
       if (kind[i] == Kind::Fluid && wide_radius > narrow_radius)
-        for (std::uint32_t j : found)
-          if (kind[j] == Kind::Fluid && !near(j)) blk.index.push_back(j);
+        for (const auto& [j, d2] : found)
+          if (kind[j] == Kind::Fluid && d2 >= narrow2) blk.index.push_back(j);
       row.end = blk.index.size();
     }
   });

@@ -52,7 +52,6 @@ std::vector<ParamSpec> make_registry() {
       {"escape", T::Choice, "", "a particle leaving the domain stops the run or is removed", 0, 0,
        false, false, {"stop", "remove"}},
       {"wall_layers", T::Integer, "", "layers of wall particles (auto: as deep as the kernel support)", 1, 10, false, true},
-      {"radius", T::Real, "m", "drop radius", 0, 1.0, true},
       {"amplitude", T::Real, "", "initial deformation (mode 2), as a fraction of the radius", 0, 0.5},
       {"jitter", T::Real, "dx", "random displacement of lattice particles, in units of dx", 0, 0.5},
       {"strain", T::Real, "", "initial uniform compression (<0) or stretch (>0) of the lattice", -0.5, 0.5},

@@ -40,6 +40,18 @@ int list_scenes(std::ostream& out) {
   return 0;
 }
 
+int list_parameters(std::ostream& out) {
+  for (const auto& s : scenarios::parameter_registry()) {
+    std::string range;
+    if (s.type == scenarios::ParamType::Choice)
+      for (auto c : s.choices) range += (range.empty() ? "" : "|") + std::string(c);
+    else if (s.type == scenarios::ParamType::Flag) range = "true|false";
+    else range = fmt::format("{}{:g}, {:g}]{}", s.min_open ? "(" : "[", s.min, s.max, s.allow_auto ? " or auto" : "");
+    out << fmt::format("{:<20} {:<14} {:<22} {}\n", s.name, s.unit.empty() ? "-" : std::string(s.unit), range, s.help);
+  }
+  return 0;
+}
+
 namespace {
 void apply_config(const std::string& path, scenarios::ParamSet& params) {
   toml::table table;

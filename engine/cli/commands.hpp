@@ -28,6 +28,7 @@ struct CommonOptions {
 int guarded(const std::function<int()>& command);
 
 int list_scenes(std::ostream& out);
+int list_parameters(std::ostream& out);
 int print_graph(const CommonOptions& options, std::ostream& out);
 int run_command(const CommonOptions& options);
 // Runs perf/plots/plot_run.py on an output folder; its exit code.

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   };
 
   auto* scenes = app.add_subcommand("scenes", "list the named scenes");
+  auto* params = app.add_subcommand("params", "list every parameter --set accepts: name, unit, range, meaning");
   auto* graph = app.add_subcommand("graph", "print the stage graph a scene would run");
   graph->add_option("scene", common.scene, "scene name")->required();
   add_scene_options(graph);
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
   common.threads = threads;
 
   if (app.got_subcommand(scenes)) return cli::guarded([&] { return cli::list_scenes(std::cout); });
+  if (app.got_subcommand(params)) return cli::guarded([&] { return cli::list_parameters(std::cout); });
   if (app.got_subcommand(graph)) return cli::guarded([&] { return cli::print_graph(common, std::cout); });
   if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
   if (wall_viscosity->parsed())

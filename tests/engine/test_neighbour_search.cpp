@@ -16,8 +16,14 @@ std::vector<std::vector<std::uint32_t>> all_neighbours(NeighbourSearch<D>& searc
                                                        const std::vector<Vec<D>>& x, double radius) {
   search.build(x, radius);
   std::vector<std::vector<std::uint32_t>> result(x.size());
+  std::vector<Neighbour> found;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    search.neighbours(i, radius, result[i]);
+    found.clear();
+    search.neighbours(i, radius, found);
+    for (const auto& [j, d2] : found) {
+      CHECK(d2 == (x[i] - x[j]).squaredNorm());  // the distance each search reports is exact
+      result[i].push_back(j);
+    }
     std::sort(result[i].begin(), result[i].end());
   }
   return result;
