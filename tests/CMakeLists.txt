@@ -11,3 +11,7 @@ doctest_discover_tests(sphdrop_tests)
 
 # The plot scripts (perf/plots/), run on synthetic outputs with Debian's python3-matplotlib.
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plots.sh ${CMAKE_SOURCE_DIR})
+
+# VTK frames read back with VTK's own reader (python3-vtk9), not with the code that wrote them.
+add_test(NAME vtk_frames_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/test_vtk_frames.py
+         $<TARGET_FILE:sphdrop>)
