@@ -14,7 +14,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Portable by default so that pinned regression checksums hold on any x86-64 machine; the
 # contraction of a*b+c into FMA is off so that a native build gives the same numbers.
 option(SPHDROP_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-math-errno: sqrt never sets errno here, and without the errno path it inlines as one
+# instruction (results are unchanged).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
 if(SPHDROP_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -33,6 +35,9 @@ configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/sphdrop_versi
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenarios/tension_calibration.csv)
 file(READ scenarios/tension_calibration.csv SPH_TENSION_TABLE)
 configure_file(scenarios/tension_table.hpp.in ${CMAKE_BINARY_DIR}/generated/tension_table.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenarios/wall_viscosity_calibration.csv)
+file(READ scenarios/wall_viscosity_calibration.csv SPH_WALL_TABLE)
+configure_file(scenarios/wall_table.hpp.in ${CMAKE_BINARY_DIR}/generated/wall_table.hpp @ONLY)
 
 # kernels/: header-only value types.
 add_library(sph_kernels INTERFACE)

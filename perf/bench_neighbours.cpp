@@ -45,16 +45,17 @@ struct Options {
   int reps = 5;
 };
 
-[[noreturn]] void usage(const char* message) {
-  std::fprintf(stderr, "bench_neighbours: %s\nusage: bench_neighbours [--threads N] [--max-n N] [--reps R]\n",
-               message);
+constexpr const char* usage_line = "usage: bench_neighbours [--threads N] [--max-n N] [--reps R]\n";
+
+[[noreturn]] void usage_error(const char* message) {
+  std::fprintf(stderr, "bench_neighbours: %s\n%s", message, usage_line);
   std::exit(2);
 }
 
 long positive_integer(const char* text) {
   char* end = nullptr;
   const long value = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || value < 1) usage("option values must be positive integers");
+  if (end == text || *end != '\0' || value < 1) usage_error("option values must be positive integers");
   return value;
 }
 
@@ -62,13 +63,16 @@ Options parse_options(int argc, char** argv) {
   Options options;
   for (int a = 1; a < argc; ++a) {
     const std::string_view flag = argv[a];
-    if (flag == "--help" || flag == "-h") usage("neighbour rebuild timings");
-    if (a + 1 >= argc) usage("missing value after an option");
+    if (flag == "--help" || flag == "-h") {
+      std::fputs(usage_line, stdout);
+      std::exit(0);
+    }
+    if (a + 1 >= argc) usage_error("missing value after an option");
     const long value = positive_integer(argv[++a]);
     if (flag == "--threads") options.threads = static_cast<int>(value);
     else if (flag == "--max-n") options.max_n = static_cast<std::size_t>(value);
     else if (flag == "--reps") options.reps = static_cast<int>(value);
-    else usage("unknown option");
+    else usage_error("unknown option");
   }
   return options;
 }
@@ -158,7 +162,6 @@ SearchTiming time_search(NeighbourSearch<D>& search, const Particles<D>& p, int 
 struct CaseResult {
   int dimension;
   std::size_t n;
-  int reps;
   double sort_ms;
   SearchTiming cell, kd;
 };
@@ -171,7 +174,7 @@ CaseResult measure(std::size_t target_n, int reps) {
   spatial_sort(sorted);  // both searches run on sorted particles, as in the engine
   CellListSearch<D> cell;
   KdTreeSearch<D> kd;
-  return {D, sorted.size(), reps, sort_ms, time_search<D>(cell, sorted, reps), time_search<D>(kd, sorted, reps)};
+  return {D, sorted.size(), sort_ms, time_search<D>(cell, sorted, reps), time_search<D>(kd, sorted, reps)};
 }
 
 std::string format_ms(double ms) {
@@ -181,13 +184,14 @@ std::string format_ms(double ms) {
 }
 
 void print_header(const Options& options) {
-  std::printf("Neighbour rebuild, %d thread(s); jittered lattice dx = %g, radii %g / %g dx; median of %d reps "
-              "(%d for 3D at %zu); times in ms.\n"
-              "Ratio = kd-tree (index + queries) / cell list (index + queries): above 1, the cell list is faster.\n\n",
-              int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)), spacing, narrow_radius, wide_radius, options.reps,
-              std::min(options.reps, large_case_reps), large_case);
-  std::printf("| D | N | entries/particle (narrow, all) | sort | cell index | cell queries | kd index | kd queries | kd/cell |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  const auto threads = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  std::printf("Neighbour rebuild, %zu thread(s); jittered lattice dx = %g, radii %g / %g dx; "
+              "median of %d reps (%d for 3D at %zu); times in ms.\n",
+              threads, spacing, narrow_radius, wide_radius, options.reps, std::min(options.reps, large_case_reps),
+              large_case);
+  std::printf("Ratio = kd-tree (index + queries) / cell list (index + queries): above 1, the cell list is faster.\n\n");
+  std::printf("| D | N | entries/particle (narrow, all) | sort | cell index | cell queries | kd index | kd queries "
+              "| kd/cell |\n|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void print_row(const CaseResult& c) {
@@ -212,7 +216,8 @@ bool run_dimension(const Options& options) {
   bool agree = true;
   for (std::size_t target_n : sizes) {
     if (target_n > options.max_n) continue;
-    const int reps = D == 3 && target_n >= large_case ? std::min(options.reps, large_case_reps) : options.reps;
+    const bool large = D == 3 && target_n >= large_case;
+    const int reps = large ? std::min(options.reps, large_case_reps) : options.reps;
     const CaseResult result = measure<D>(target_n, reps);
     print_row(result);
     agree = searches_agree(result) && agree;
@@ -226,7 +231,7 @@ int main(int argc, char** argv) {
   const Options options = parse_options(argc, argv);
   std::optional<tbb::global_control> thread_limit;
   if (options.threads > 0)
-    thread_limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(options.threads));
+    thread_limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
   print_header(options);
   const bool agree_2d = run_dimension<2>(options);
   const bool agree_3d = run_dimension<3>(options);

@@ -20,8 +20,8 @@ struct Wall {
 
 // The parameters every wall scene reads: gravity, nu_wall, wall_drag, wall_layers, adhesion.
 void declare_wall(ParamSet& params);
-// Switches the wall on in the model (after the fluid is applied): its friction ν' and drag
-// integration, gravity, and the adhesion force.
+// Switches the wall on in the model (after the fluid is applied): its friction ν' (nu_wall, which
+// must be resolved), drag integration, gravity, and the adhesion force.
 void apply_wall(const ParamSet& params, engine::Model& model);
 
 // The wall_layers parameter: "auto" is as many layers as the kernel support is deep (a fluid

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   auto* wall_viscosity = calibrate->add_subcommand("wall-viscosity", "find the wall viscosity that gives phi_max = X");
   double target_phi = 0.0;
   wall_viscosity->add_option("--target-phi", target_phi, "target maximum spreading ratio")->required();
+  wall_viscosity->add_flag("--write", write_table, "store the result in scenarios/wall_viscosity_calibration.csv");
   add_scene_options(wall_viscosity);
 
   auto* sweep = app.add_subcommand("sweep", "a parameter sweep");
@@ -91,7 +92,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
   if (wall_viscosity->parsed())
     return cli::guarded([&] {
-      return studies::calibrate_wall_viscosity(cli::study_options(common, "calibrate-wall-viscosity", "impact"), target_phi);
+      return studies::calibrate_wall_viscosity(cli::study_options(common, "calibrate-wall-viscosity", "impact"), target_phi,
+                                           write_table);
     });
   if (table1->parsed())
     return cli::guarded([&] { return studies::sweep_table1(cli::study_options(common, "table1", "impact")); });

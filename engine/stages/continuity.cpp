@@ -25,12 +25,13 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
                             std::span<const Kind> kind, std::span<const Vec<D>> position,
                             std::span<const Vec<D>> velocity, std::span<const double> mass,
                             std::span<double> pair_kernel, std::span<double> density) {
+  const double support2 = W.support() * W.support();
   gather_pairs<double, D>(
       range, list, Segment::Near, list_radius, position, every_particle,
       [&](double& increment, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2, std::size_t entry) {
         const double before =
             cached ? pair_kernel[entry] : W.W((xij - dt * (velocity[i] - velocity[j])).norm());
-        const double after = W.W(std::sqrt(r2));
+        const double after = r2 < support2 ? W.W(std::sqrt(r2)) : 0.0;  // skin entries: no sqrt
         pair_kernel[entry] = after;
         increment += mass[j] * (after - before);
       },

@@ -5,8 +5,6 @@
 
 #include <cmath>
 #include <ctime>
-#include <fstream>
-#include <sstream>
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/csv.hpp"
@@ -22,27 +20,6 @@ namespace sph::studies {
 namespace {
 constexpr double paper_k = 0.00966;  // the paper's figure for σ = 0.072 N/m (units and h/dx unstated)
 
-std::string today() {
-  const std::time_t now = std::time(nullptr);
-  char text[16];
-  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
-  return text;
-}
-
-// Replaces the table row of the same (dim, kernel, h/dx, h̃/h), or appends one.
-void write_row(const std::filesystem::path& path, const std::string& key, const std::string& row) {
-  std::ifstream in(path);
-  std::stringstream kept;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (!header && line.rfind(key, 0) == 0) continue;
-    kept << line << "\n";
-    header = false;
-  }
-  kept << row << "\n";
-  engine::io::write_atomically(path, kept.str());
-}
 }  // namespace
 
 int calibrate_tension(const StudyOptions& options, double sigma, bool write_table) {
@@ -95,7 +72,7 @@ int calibrate_tension(const StudyOptions& options, double sigma, bool write_tabl
                                               format_number(res.dx), format_number(0.5 * params.real("d0")), period,
                                               rayleigh, today());
     const std::filesystem::path table = std::filesystem::path(SPHDROP_SOURCE_DIR) / "scenarios" / "tension_calibration.csv";
-    write_row(table, key, row);
+    replace_table_row(table, key, row);
     fmt::print("wrote {} (rebuild to use it)\n", table.string());
   }
   return std::abs(error) <= 0.005 ? 0 : 3;

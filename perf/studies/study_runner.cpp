@@ -4,6 +4,10 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
+#include <ctime>
+#include <fstream>
+
+#include "engine/io/atomic_file.hpp"
 
 #include "scenarios/runner.hpp"
 
@@ -57,5 +61,24 @@ void make_plot(const std::string& script, const std::vector<std::string>& args) 
 }
 
 std::string format_number(double value) { return fmt::format("{:.6g}", value); }
+
+std::string today() {
+  const std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+  return text;
+}
+
+void replace_table_row(const std::filesystem::path& path, const std::string& key, const std::string& row) {
+  std::ifstream in(path);
+  std::string kept, line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (!header && line.rfind(key, 0) == 0) continue;
+    kept += line + "\n";
+    header = false;
+  }
+  engine::io::write_atomically(path, kept + row + "\n");
+}
 
 }  // namespace sph::studies

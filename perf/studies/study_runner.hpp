@@ -40,4 +40,11 @@ void make_plot(const std::string& script, const std::vector<std::string>& args);
 
 std::string format_number(double value);
 
+// Today's date, YYYY-MM-DD (UTC), for calibration tables.
+std::string today();
+
+// Rewrites a calibration CSV: drops the rows that start with `key` (their configuration), keeps
+// the header and the others, and appends `row`.
+void replace_table_row(const std::filesystem::path& path, const std::string& key, const std::string& row);
+
 }  // namespace sph::studies

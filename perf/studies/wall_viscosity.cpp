@@ -9,6 +9,13 @@
 #include "engine/io/csv.hpp"
 #include "impact_cases.hpp"
 #include "scenarios/parameters.hpp"
+#include "scenarios/wall_calibration.hpp"
+
+#include <fstream>
+
+#ifndef SPHDROP_SOURCE_DIR
+#define SPHDROP_SOURCE_DIR "."
+#endif
 
 namespace sph::studies {
 
@@ -18,7 +25,7 @@ constexpr double phi_tolerance = 0.004;
 const Overrides until_phi_max{{"run_until", "phi_max"}, {"frame_every", "0"}};
 }  // namespace
 
-int calibrate_wall_viscosity(const StudyOptions& options, double target_phi) {
+int calibrate_wall_viscosity(const StudyOptions& options, double target_phi, bool write_table) {
   if (!(target_phi > 0.5 && target_phi < 10.0))
     throw scenarios::BadInput("--target-phi must be in (0.5, 10)");
   check_study(options, "impact");
@@ -31,6 +38,27 @@ int calibrate_wall_viscosity(const StudyOptions& options, double target_phi) {
   fmt::print("{:<8} {:>14} {:>9} {:>12}\n", "run", "nu_wall m2/s", "phi_max", "t_phi_max ms");
   for (const auto& r : fit.runs) fmt::print("{:<8} {:>14.5g} {:>9.4f} {:>12.2f}\n", r.name, r.nu_wall, r.phi_max, r.t_phi_max_ms);
   fmt::print("{}\n", fit.verdict);
+  if (write_table && fit.converged) {
+    Overrides paper = until_phi_max;
+    paper.emplace_back("nu_wall", format_number(scenarios::paper_nu_wall));
+    const ImpactOutcome at_paper = run_impact(options, "paper_nu", paper);
+    const auto summary_of = [&](const std::string& name) {
+      std::ifstream in(options.out / name / "summary.json");
+      return nlohmann::json::parse(in);
+    };
+    const auto params = summary_of(at_paper.name)["params"];
+    const std::string key = fmt::format("{},{},{},{},{},{},", options.dim, params["kernel"].get<std::string>(),
+                                        format_number(params["h_over_dx"].get<double>()),
+                                        format_number(params["dx"].get<double>()),
+                                        format_number(params["d0"].get<double>()),
+                                        format_number(params["v0"].get<double>()));
+    const std::string row = key + fmt::format("{},{},{},{},{}", format_number(target_phi), format_number(fit.nu_wall),
+                                              format_number(fit.phi_max), format_number(at_paper.phi_max), today());
+    const auto table = std::filesystem::path(SPHDROP_SOURCE_DIR) / "scenarios" / "wall_viscosity_calibration.csv";
+    replace_table_row(table, key, row);
+    fmt::print("the paper's nu' = {} m^2/s gives phi_max = {:.4f}; wrote {} (rebuild to use it)\n",
+               scenarios::paper_nu_wall, at_paper.phi_max, table.string());
+  }
   return 0;
 }
 

@@ -6,7 +6,9 @@
 
 namespace sph::studies {
 
-int calibrate_wall_viscosity(const StudyOptions& options, double target_phi);
+// With `write`, also runs the paper's ν' = 1e-2 m²/s and stores both in
+// scenarios/wall_viscosity_calibration.csv, which `nu_wall=auto` reads after a rebuild.
+int calibrate_wall_viscosity(const StudyOptions& options, double target_phi, bool write_table);
 int study_wall_viscosity(const StudyOptions& options);
 
 }  // namespace sph::studies

@@ -132,6 +132,14 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
       {"wall_viscosity_switch_ms", ms(switched_)},
       {"paper", {{"phi_max", 1.30}, {"t_phi_max_ms", 4.5}, {"contact_time_ms", 14.8}}},
   };
+  impact["paper_wall_viscosity_m2_per_s"] = paper_nu_wall;
+  if (calibration_)
+    impact["wall_viscosity_calibration"] = {
+        {"nu_wall_m2_per_s", calibration_->nu_wall}, {"target_phi_max", calibration_->target},
+        {"phi_max_at_calibration", calibration_->phi_max},
+        {"phi_max_with_paper_nu_wall", calibration_->phi_max_with_paper_nu},
+        {"note", "sphdrop's wall needs a larger nu' than the paper's to match the experiment's phi_max; "
+                 "these are the values measured when it was calibrated (scenarios/wall_viscosity_calibration.csv)"}};
   if (liftoff_ && !rows_.empty()) {
     const Row& last = rows_.back();
     impact["rebound"] = {{"final_com_height_m", last.com_height},

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "scenarios/scene.hpp"
+#include "scenarios/wall_calibration.hpp"
 
 namespace sph::scenarios {
 
@@ -39,6 +40,8 @@ class ImpactProbe final : public Probe<D> {
                                                    // contact line has receded for 0.5 ms, or 1 ms after lift-off
   };
   explicit ImpactProbe(const Config& config) : config_(config) {}
+  // The summary then reports the calibration beside what the paper's ν' gives.
+  void set_wall_calibration(const WallCalibration& calibration) { calibration_ = calibration; }
   void sample(engine::Simulation<D>& sim) override;
   bool finished(const engine::Simulation<D>& sim) const override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
@@ -56,6 +59,7 @@ class ImpactProbe final : public Probe<D> {
 
  private:
   Config config_;
+  std::optional<WallCalibration> calibration_;
   std::vector<Row> rows_;
   std::optional<double> contact_start_, last_contact_, liftoff_, switched_;
   std::vector<std::pair<double, double>> recent_phi_;  // the last samples' (t, φ), for the running mean

@@ -10,6 +10,7 @@
 #include "scenarios/drop_setup.hpp"
 #include "scenarios/probes/impact_probe.hpp"
 #include "scenarios/wall.hpp"
+#include "scenarios/wall_calibration.hpp"
 #include "scenes.hpp"
 
 namespace sph::scenarios {
@@ -28,6 +29,7 @@ class Impact final : public SceneBase<Impact> {
     p.define("v0", "0.54");
     p.define("angle", "0");
     declare_wall(p);
+    p.set("nu_wall", "auto");  // calibrated where available (scenarios/wall_calibration.hpp)
     p.define("nu_wall_recoil", "7e-4");
     p.set("escape", "remove");  // splash droplets that leave the domain are removed and counted
     p.set("frame_every", "1e-3");
@@ -55,6 +57,10 @@ class Impact final : public SceneBase<Impact> {
     velocity[D - 1] = -v0 * std::cos(angle);
     if (D == 2 || angle > 0) centre[0] = -0.5 * drift;
 
+    const std::optional<WallCalibration> calibrated =
+        wall_calibration({D, s.res.kernel, s.res.h_over_dx, dx, d0, v0});
+    if (p.is_auto("nu_wall")) p.resolve("nu_wall", calibrated ? calibrated->nu_wall : paper_nu_wall);
+
     SceneSetup<D> setup;
     setup.particles = drop_particles<D>(s, centre, velocity);
     add_wall<D>(setup.particles, wall, dx, s.fluid.rho0);
@@ -71,7 +77,9 @@ class Impact final : public SceneBase<Impact> {
     typename ImpactProbe<D>::Config config{d0, dx, wall.surface, contact_height, centre, p.real("nu_wall"),
                                            p.real("nu_wall_recoil"), v0, surface,
                                            until == "phi_max" ? Until::PhiMax : until == "liftoff" ? Until::Liftoff : Until::End};
-    setup.probes.push_back(std::make_unique<ImpactProbe<D>>(config));
+    auto probe = std::make_unique<ImpactProbe<D>>(config);
+    if (calibrated) probe->set_wall_calibration(*calibrated);
+    setup.probes.push_back(std::move(probe));
     apply_run_control(p, setup);
     return setup;
   }
