@@ -42,14 +42,7 @@ engine::Particles<D> drop_particles(const DropScene& s, const engine::Vec<D>& ce
   return relaxed;
 }
 
-template <int D>
-void set_domain(engine::Model& m, const engine::Vec<D>& lo, const engine::Vec<D>& hi) {
-  for (int d = 0; d < D; ++d) m.domain_lo[d] = lo[d], m.domain_hi[d] = hi[d];
-}
-
 template engine::Particles<2> drop_particles<2>(const DropScene&, const engine::Vec<2>&, const engine::Vec<2>&);
 template engine::Particles<3> drop_particles<3>(const DropScene&, const engine::Vec<3>&, const engine::Vec<3>&);
-template void set_domain<2>(engine::Model&, const engine::Vec<2>&, const engine::Vec<2>&);
-template void set_domain<3>(engine::Model&, const engine::Vec<3>&, const engine::Vec<3>&);
 
 }  // namespace sph::scenarios

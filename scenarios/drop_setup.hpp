@@ -28,8 +28,4 @@ template <int D>
 engine::Particles<D> drop_particles(const DropScene& scene, const engine::Vec<D>& centre,
                                     const engine::Vec<D>& velocity);
 
-// A box that holds the drop's reach: [lo, hi] per axis, stored in the model.
-template <int D>
-void set_domain(engine::Model& model, const engine::Vec<D>& lo, const engine::Vec<D>& hi);
-
 }  // namespace sph::scenarios

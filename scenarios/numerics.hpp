@@ -32,6 +32,12 @@ Resolution resolution(const ParamSet& params);
 // the fluid is applied (the Δt floor is a fraction of the acoustic step, which needs c0).
 void apply_numerics(const ParamSet& params, const Resolution& res, engine::Model& model);
 
+// The domain: a particle leaving [lo, hi] stops the run or is removed (the escape parameter).
+template <int D>
+void set_domain(engine::Model& model, const engine::Vec<D>& lo, const engine::Vec<D>& hi) {
+  for (int d = 0; d < D; ++d) model.domain_lo[d] = lo[d], model.domain_hi[d] = hi[d];
+}
+
 template <int D>
 void apply_run_control(const ParamSet& params, SceneSetup<D>& setup) {
   setup.t_end = params.real("t_end");

@@ -11,6 +11,7 @@ const std::vector<std::unique_ptr<Scene>>& scene_registry() {
     s.push_back(make_oscillation());
     s.push_back(make_laplace());
     s.push_back(make_square());
+    s.push_back(make_lattice());
     return s;
   }();
   return scenes;

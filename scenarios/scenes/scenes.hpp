@@ -12,5 +12,6 @@ std::unique_ptr<Scene> make_oscillation();
 std::unique_ptr<Scene> make_laplace();
 std::unique_ptr<Scene> make_square();
 std::unique_ptr<Scene> make_impact();
+std::unique_ptr<Scene> make_lattice();
 
 }  // namespace sph::scenarios
