@@ -6,6 +6,7 @@
 // close the gap by at most the sum of their displacements).
 #include <memory>
 
+#include "io/binary_stream.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 
@@ -29,6 +30,8 @@ class NeighbourRebuild {
   bool update(Particles<D>& particles, NeighbourList& list, bool force);
 
   std::size_t rebuilds() const { return rebuilds_; }
+  void save(io::BinaryWriter& out) const { out.put(built_at_), out.put(rebuilds_); }
+  void load(io::BinaryReader& in) { in.get(built_at_), in.get(rebuilds_); }
   const RebuildPolicy& policy() const { return policy_; }
 
  private:

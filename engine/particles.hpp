@@ -49,6 +49,10 @@ struct Particles {
     f(id), f(kind), f(mass), f(position), f(velocity), f(velocity_previous), f(density),
         f(density_previous), f(pressure), f(tension_density);
   }
+  template <class F>
+  void for_each_field(F&& f) const {
+    const_cast<Particles&>(*this).for_each_field([&](const auto& field) { f(field); });
+  }
 
   // Reorders every field so that new index n holds what old index order[n] held.
   void permute(std::span<const std::uint32_t> order);

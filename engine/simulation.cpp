@@ -53,6 +53,31 @@ void Simulation<D>::step() {
 }
 
 template <int D>
+void Simulation<D>::save(io::BinaryWriter& out) const {
+  particles_.for_each_field([&](const auto& field) { out.put(field); });
+  const_cast<Derivatives<D>&>(derivatives_).for_each_array([&](const auto& array) { out.put(array); });
+  out.put(list_.rows), out.put(list_.index);
+  rebuild_.save(out);
+  out.put(pair_kernel_), out.put(pair_kernel_valid_);
+  out.put(model_.wall_viscosity), out.put(time_), out.put(steps_), out.put(last_step_), out.put(limit_counts_);
+  out.put(removed_), out.put(force_rebuild_);
+}
+
+template <int D>
+void Simulation<D>::load(io::BinaryReader& in) {
+  const std::size_t n = particles_.size();
+  particles_.for_each_field([&](auto& field) { in.get(field); });
+  derivatives_.for_each_array([&](auto& array) { in.get(array); });
+  if (particles_.size() != n || derivatives_.acceleration.size() != n)
+    throw std::runtime_error("checkpoint holds another number of particles than the scene");
+  in.get(list_.rows), in.get(list_.index);
+  rebuild_.load(in);
+  in.get(pair_kernel_), in.get(pair_kernel_valid_);
+  in.get(model_.wall_viscosity), in.get(time_), in.get(steps_), in.get(last_step_), in.get(limit_counts_);
+  in.get(removed_), in.get(force_rebuild_);
+}
+
+template <int D>
 std::string Simulation<D>::describe(std::size_t i) const {
   const char* kinds[] = {"fluid", "wall", "removed"};
   std::string where;

@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 
+#include "io/binary_stream.hpp"
 #include "model.hpp"
 #include "neighbour_rebuild.hpp"
 #include "particles.hpp"
@@ -26,6 +27,11 @@ struct Derivatives {
   std::vector<Vec<D>> adhesion_acceleration;
   std::vector<Vec<D>> acceleration;         // their sum
   void resize(std::size_t n);
+  template <class F>
+  void for_each_array(F&& f) {
+    f(density_rate), f(drag_rate), f(pressure_over_density2), f(fluid_acceleration), f(wall_acceleration),
+        f(cohesion_acceleration), f(adhesion_acceleration), f(acceleration);
+  }
 };
 
 template <int D>
@@ -50,6 +56,11 @@ class Simulation {
   const Model& model() const { return model_; }
   // Scenes may change the wall viscosity between steps (spreading → recoil).
   void set_wall_viscosity(double nu_wall) { model_.wall_viscosity = nu_wall; }
+  // Checkpoints: the whole state, so that a resumed run continues bit for bit (the particle order,
+  // the neighbour list and its reference positions, the per-pair kernel cache, the step counters).
+  void save(io::BinaryWriter& out) const;
+  void load(io::BinaryReader& in);
+
   // Test hook for the guards: poisons one particle's velocity before the given step.
   void inject_nan_at_step(std::size_t step) { nan_step_ = step; }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <deque>
 #include <exception>
+#include <stdexcept>
 
 namespace sph::engine {
 
@@ -65,6 +66,12 @@ std::size_t TaskGraph::size() const { return impl_->nodes.size(); }
 
 void TaskGraph::reset_times() {
   for (auto& t : times_) t.seconds = 0.0, t.calls = 0;
+}
+
+void TaskGraph::restore_times(const std::vector<double>& seconds, const std::vector<std::size_t>& calls) {
+  if (seconds.size() != times_.size() || calls.size() != times_.size())
+    throw std::runtime_error("stage times from another graph");
+  for (std::size_t k = 0; k < times_.size(); ++k) times_[k].seconds = seconds[k], times_[k].calls = calls[k];
 }
 
 std::vector<std::string> TaskGraph::node_names() const {

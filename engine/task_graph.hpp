@@ -34,6 +34,8 @@ class TaskGraph {
   std::size_t size() const;
   const std::vector<StageTime>& times() const { return times_; }
   void reset_times();
+  // Restores accumulated times and calls (a resumed run), one entry per node in insertion order.
+  void restore_times(const std::vector<double>& seconds, const std::vector<std::size_t>& calls);
   // For `sphdrop graph`: node names in insertion order, and edges as (from, to) names.
   std::vector<std::string> node_names() const;
   std::vector<std::pair<std::string, std::string>> edges() const;

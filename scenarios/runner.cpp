@@ -4,7 +4,12 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <fstream>
 #include <cmath>
 
 #include "engine/diagnostics.hpp"
@@ -69,20 +74,109 @@ void print_stage_table(const nlohmann::json& stages, double wall_time) {
   fmt::print("{}\n", table);
 }
 
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted.store(true); }
+
+constexpr const char* checkpoint_magic = "sphdrop-checkpoint-1";
+
+// The loop's own state, carried by checkpoints with the simulation's and the probes'.
+struct LoopState {
+  double next_sample = 0.0, next_frame = 0.0;
+  double wall_time_before = 0.0;  // s spent in earlier, interrupted parts of the run
+  double next_checkpoint = 0.0;
+};
+
 template <int D>
-RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& options) {
+void write_checkpoint(const std::filesystem::path& out, const ParamSet& params, const engine::Simulation<D>& sim,
+                      const SceneSetup<D>& setup, const LoopState& loop, const engine::io::FrameSeries& frames,
+                      double wall_time) {
+  engine::io::BinaryWriter w;
+  w.put(std::string(checkpoint_magic));
+  w.put(params.scene());
+  w.put(static_cast<int>(D));
+  w.put(params_toml(params));
+  LoopState saved = loop;
+  saved.wall_time_before = wall_time;
+  w.put(saved);
+  w.put(frames.entries());
+  sim.save(w);
+  for (const auto& probe : setup.probes) probe->save(w);
+  std::vector<double> seconds;
+  std::vector<std::size_t> calls;
+  for (const auto& t : sim.graph().times()) seconds.push_back(t.seconds), calls.push_back(t.calls);
+  w.put(seconds), w.put(calls);
+  engine::io::write_atomically(out / "checkpoint.bin", w.bytes());
+}
+
+template <int D>
+void read_checkpoint(engine::io::BinaryReader& r, engine::Simulation<D>& sim, SceneSetup<D>& setup, LoopState& loop,
+                     engine::io::FrameSeries& frames) {
+  r.get(loop);
+  std::vector<std::pair<double, std::string>> entries;
+  r.get(entries);
+  frames.restore(entries);
+  sim.load(r);
+  for (auto& probe : setup.probes) probe->load(r);
+  std::vector<double> seconds;
+  std::vector<std::size_t> calls;
+  r.get(seconds), r.get(calls);
+  sim.graph().restore_times(seconds, calls);
+  if (!r.at_end()) throw std::runtime_error("checkpoint has unexpected trailing data");
+}
+
+// A one-line progress display on a terminal, log lines every 10 s otherwise.
+class Progress {
+ public:
+  Progress(bool quiet, double t_end, std::size_t steps) : quiet_(quiet), tty_(::isatty(2)), t_end_(t_end), steps_(steps) {}
+  template <int D>
+  void update(const engine::Simulation<D>& sim, double wall) {
+    if (quiet_ || wall < next_) return;
+    next_ = wall + (tty_ ? 0.25 : 10.0);
+    const double done = steps_ > 0 ? static_cast<double>(sim.steps()) / steps_ : sim.time() / t_end_;
+    const double rate = (sim.steps() - steps_at_start_) / std::max(wall - wall_at_start_, 1e-9);
+    const double eta = done > 0 ? (wall - wall_at_start_) * (1 - done) / std::max(done - done_at_start_, 1e-12) : 0.0;
+    const std::string line = fmt::format("t = {:.4g} ms ({:.1f}%), step {}, {:.0f} steps/s, ETA {:.0f} s, dt = {:.3g} s ({})",
+                                         1e3 * sim.time(), 100 * done, sim.steps(), rate, eta, sim.last_step().dt,
+                                         engine::to_string(sim.last_step().limit));
+    if (tty_) fmt::print(stderr, "\r{:<110}", line), shown_ = true;
+    else spdlog::info("{}", line);
+  }
+  template <int D>
+  void start(const engine::Simulation<D>& sim, double wall) {
+    steps_at_start_ = sim.steps(), wall_at_start_ = wall;
+    done_at_start_ = steps_ > 0 ? static_cast<double>(sim.steps()) / steps_ : sim.time() / t_end_;
+  }
+  void finish() {
+    if (shown_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool quiet_, tty_;
+  double t_end_;
+  std::size_t steps_;
+  double next_ = 0.0, wall_at_start_ = 0.0, done_at_start_ = 0.0;
+  std::size_t steps_at_start_ = 0;
+  bool shown_ = false;
+};
+
+template <int D>
+RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& options,
+                    engine::io::BinaryReader* resume) {
   const std::size_t fluid = setup.particles.count(engine::Kind::Fluid);
   const std::size_t wall = setup.particles.count(engine::Kind::Wall);
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   if (setup.nan_step) sim.inject_nan_at_step(setup.nan_step);
-  prepare_output_folder(options.out, options.force);
   engine::io::FrameSeries frames(options.out / "frames");
+  LoopState loop;
+  if (resume) read_checkpoint<D>(*resume, sim, setup, loop, frames);
+  else prepare_output_folder(options.out, options.force);
 
   RunResult result;
   nlohmann::json& summary = result.summary;
   const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  double next_sample = 0.0, next_frame = 0.0, next_log = 10.0;
+  auto elapsed = [&] {
+    return loop.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   auto finished = [&] {
     if (setup.steps > 0) return sim.steps() >= setup.steps;
     if (sim.time() >= setup.t_end * (1.0 - 1e-12)) return true;
@@ -91,32 +185,49 @@ RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& opt
     return false;
   };
   auto sample_due = [&] {
-    if (sim.time() + 1e-15 >= next_sample) {
+    if (sim.time() + 1e-15 >= loop.next_sample) {
       for (auto& probe : setup.probes) probe->sample(sim);
-      next_sample += setup.sample_every;
+      loop.next_sample += setup.sample_every;
     }
-    if (setup.frame_every > 0 && sim.time() + 1e-15 >= next_frame) {
+    if (setup.frame_every > 0 && sim.time() + 1e-15 >= loop.next_frame) {
       frames.write<D>(sim.particles(), sim.time());
-      next_frame += setup.frame_every;
+      loop.next_frame += setup.frame_every;
     }
   };
+  if (options.checkpoint_every > 0 && !resume) loop.next_checkpoint = options.checkpoint_every;
+  interrupted.store(false);
+  const auto previous_handler = std::signal(SIGINT, on_interrupt);
+  Progress progress(options.quiet, setup.t_end, setup.steps);
+  progress.start(sim, elapsed());
   try {
-    sample_due();
+    if (!resume) sample_due();
     while (!finished()) {
       sim.step();
       sample_due();
-      if (!options.quiet && elapsed() > next_log) {
-        spdlog::info("t = {:.4g} ms, step {}, dt = {:.3g} s ({})", 1e3 * sim.time(), sim.steps(),
-                     sim.last_step().dt, engine::to_string(sim.last_step().limit));
-        next_log += 10.0;
+      progress.update(sim, elapsed());
+      if (options.checkpoint_every > 0 && sim.time() >= loop.next_checkpoint) {
+        loop.next_checkpoint += options.checkpoint_every;
+        write_checkpoint<D>(options.out, params, sim, setup, loop, frames, elapsed());
       }
+      if (interrupted.load()) break;
     }
-    for (auto& probe : setup.probes) probe->sample(sim);
+    if (interrupted.load()) {
+      write_checkpoint<D>(options.out, params, sim, setup, loop, frames, elapsed());
+      result.exit_code = 1;
+      summary["interrupted"] = fmt::format("at step {} (t = {:.6g} s); resume with: sphdrop run --resume {}",
+                                           sim.steps(), sim.time(), options.out.string());
+    } else {
+      for (auto& probe : setup.probes) probe->sample(sim);
+    }
   } catch (const engine::NumericalFailure& failure) {
     result.exit_code = 3;
     summary["failure"] = failure.what();
+    progress.finish();
     spdlog::error("{}", failure.what());
   }
+  std::signal(SIGINT, previous_handler);
+  progress.finish();
+  if (summary.contains("interrupted")) spdlog::warn("interrupted {}", summary["interrupted"].get<std::string>());
   const double wall_time = elapsed();
 
   summary["scene"] = params.scene();
@@ -155,8 +266,39 @@ RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& opt
 
 RunResult run_scene(const Scene& scene, ParamSet& params, const RunOptions& options) {
   check_output_folder(options.out, options.force);
-  if (options.dim == 2) return run_setup<2>(scene.build2(params), params, options);
-  return run_setup<3>(scene.build3(params), params, options);
+  if (options.dim == 2) return run_setup<2>(scene.build2(params), params, options, nullptr);
+  return run_setup<3>(scene.build3(params), params, options, nullptr);
+}
+
+CheckpointHeader read_checkpoint_header(const std::filesystem::path& folder, std::string& bytes) {
+  const auto path = folder / "checkpoint.bin";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(fmt::format("--resume {}: no checkpoint.bin there", folder.string()));
+  bytes.assign(std::istreambuf_iterator<char>(in), {});
+  engine::io::BinaryReader r(bytes);
+  CheckpointHeader h;
+  std::string magic;
+  try {
+    r.get(magic);
+    if (magic != checkpoint_magic) throw std::runtime_error("not a checkpoint");
+    r.get(h.scene), r.get(h.dim), r.get(h.params_toml);
+  } catch (const std::exception&) {
+    throw BadInput(fmt::format("--resume {}: checkpoint.bin is not a sphdrop checkpoint of this version", folder.string()));
+  }
+  return h;
+}
+
+RunResult resume_scene(const Scene& scene, ParamSet& params, const RunOptions& options, const std::string& checkpoint) {
+  engine::io::BinaryReader r(checkpoint);
+  CheckpointHeader skipped;
+  std::string magic;
+  r.get(magic), r.get(skipped.scene), r.get(skipped.dim), r.get(skipped.params_toml);
+  // The scene is rebuilt for its model and probes; its particles are replaced by the checkpoint's,
+  // so the drop's relaxation is skipped.
+  ParamSet build_params = params;
+  if (build_params.has("relax_time")) build_params.set("relax_time", "0");
+  if (options.dim == 2) return run_setup<2>(scene.build2(build_params), params, options, &r);
+  return run_setup<3>(scene.build3(build_params), params, options, &r);
 }
 
 }  // namespace sph::scenarios

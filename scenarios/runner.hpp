@@ -15,6 +15,7 @@ struct RunOptions {
   bool quiet = false;         // no progress or stage table on the console
   int threads = 0;            // recorded in the summary (the caller sets the thread limit)
   int dim = 3;
+  double checkpoint_every = 0.0;  // s of simulated time between checkpoints (0 = none)
 };
 
 struct RunResult {
@@ -25,6 +26,18 @@ struct RunResult {
 // Throws BadInput (before anything is written) for an existing folder without `force` or for
 // parameters the scene rejects.
 RunResult run_scene(const Scene& scene, ParamSet& params, const RunOptions& options);
+
+// A checkpoint (OUT/checkpoint.bin, written every checkpoint_every and on SIGINT) starts with the
+// scene, its dimension and its parameters, so a run continues from its folder alone.
+struct CheckpointHeader {
+  std::string scene;
+  int dim = 0;
+  std::string params_toml;
+};
+CheckpointHeader read_checkpoint_header(const std::filesystem::path& folder, std::string& bytes);
+// Continues a run from `checkpoint` (the bytes read_checkpoint_header returned), writing into the
+// same folder; it ends with the same state, bit for bit, as the run would have uninterrupted.
+RunResult resume_scene(const Scene& scene, ParamSet& params, const RunOptions& options, const std::string& checkpoint);
 
 // Checks the output folder can be used (exists → needs force); creates nothing.
 void check_output_folder(const std::filesystem::path& out, bool force);

@@ -22,6 +22,9 @@ class Probe {
   virtual void sample(engine::Simulation<D>& sim) = 0;
   virtual bool finished(const engine::Simulation<D>&) const { return false; }
   virtual void report(const std::filesystem::path& out, nlohmann::json& summary) const = 0;
+  // What it has measured so far, for checkpoints.
+  virtual void save(engine::io::BinaryWriter& out) const = 0;
+  virtual void load(engine::io::BinaryReader& in) = 0;
 };
 
 template <int D>

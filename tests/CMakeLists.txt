@@ -15,3 +15,6 @@ add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plots.sh
 # VTK frames read back with VTK's own reader (python3-vtk9), not with the code that wrote them.
 add_test(NAME vtk_frames_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/test_vtk_frames.py
          $<TARGET_FILE:sphdrop>)
+
+# Checkpoints: SIGKILL and SIGINT mid-run, resumed to the same checksum as an uninterrupted run.
+add_test(NAME checkpoint_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/test_checkpoint.sh $<TARGET_FILE:sphdrop>)

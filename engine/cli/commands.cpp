@@ -53,13 +53,8 @@ int list_parameters(std::ostream& out) {
 }
 
 namespace {
-void apply_config(const std::string& path, scenarios::ParamSet& params) {
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw BadInput(fmt::format("--config {}: {} (line {})", path, e.description(), e.source().begin.line));
-  }
+// Sets every key of a TOML table as a parameter (numbers, strings and booleans).
+void apply_toml(const toml::table& table, const std::string& path, scenarios::ParamSet& params) {
   for (const auto& [key, node] : table) {
     std::string value;
     if (auto s = node.value<std::string>(); s && node.is_string()) value = *s;
@@ -68,6 +63,14 @@ void apply_config(const std::string& path, scenarios::ParamSet& params) {
     else if (node.is_boolean()) value = *node.value<bool>() ? "true" : "false";
     else throw BadInput(fmt::format("--config {}: parameter {} must be a number, string or boolean", path, key.str()));
     params.set(key.str(), value);
+  }
+}
+
+void apply_config(const std::string& path, scenarios::ParamSet& params) {
+  try {
+    apply_toml(toml::parse_file(path), path, params);
+  } catch (const toml::parse_error& e) {
+    throw BadInput(fmt::format("--config {}: {} (line {})", path, e.description(), e.source().begin.line));
   }
 }
 }  // namespace
@@ -132,7 +135,31 @@ int print_graph(const CommonOptions& options, std::ostream& out) {
   return 0;
 }
 
+namespace {
+// `run --resume DIR`: the scene, dimension and parameters come from the checkpoint.
+int resume_command(const CommonOptions& options) {
+  if (!options.assignments.empty() || !options.config.empty() || options.dim)
+    throw BadInput("--resume takes its scene and parameters from the checkpoint: drop --set, --config and --dim");
+  std::string bytes;
+  const scenarios::CheckpointHeader header = scenarios::read_checkpoint_header(options.resume, bytes);
+  CommonOptions as_scene = options;
+  as_scene.scene = header.scene;
+  as_scene.dim = header.dim;
+  SceneRequest request = resolve_request(as_scene);
+  apply_toml(toml::parse(header.params_toml), "checkpoint", request.params);
+  scenarios::RunOptions run;
+  run.out = options.resume;
+  run.quiet = options.quiet;
+  run.threads = options.threads;
+  run.dim = header.dim;
+  run.checkpoint_every = options.checkpoint_every;
+  if (options.quiet) spdlog::set_level(spdlog::level::warn);
+  return scenarios::resume_scene(*request.scene, request.params, run, bytes).exit_code;
+}
+}  // namespace
+
 int run_command(const CommonOptions& options) {
+  if (!options.resume.empty()) return resume_command(options);
   SceneRequest request = resolve_request(options);
   scenarios::RunOptions run;
   run.out = options.out.empty() ? "out/" + options.scene : options.out;
@@ -140,6 +167,7 @@ int run_command(const CommonOptions& options) {
   run.quiet = options.quiet;
   run.threads = options.threads;
   run.dim = request.dim;
+  run.checkpoint_every = options.checkpoint_every;
   if (options.quiet) spdlog::set_level(spdlog::level::warn);
   return scenarios::run_scene(*request.scene, request.params, run).exit_code;
 }

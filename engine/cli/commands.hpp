@@ -21,6 +21,8 @@ struct CommonOptions {
   std::string scene;
   bool quiet = false;
   bool force = false;
+  double checkpoint_every = 0.0;
+  std::string resume;
 };
 
 // Runs a command, mapping errors to exit codes: BadInput → 2 (one line on stderr), anything

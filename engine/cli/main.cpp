@@ -43,8 +43,11 @@ int main(int argc, char** argv) {
   graph->add_option("scene", common.scene, "scene name")->required();
   add_scene_options(graph);
   auto* run = app.add_subcommand("run", "run one scene and write its outputs");
-  run->add_option("scene", common.scene, "scene name")->required();
+  auto* scene_name = run->add_option("scene", common.scene, "scene name");
   add_scene_options(run);
+  run->add_option("--checkpoint-every", common.checkpoint_every, "write a checkpoint every T simulated seconds")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--resume", common.resume, "continue the checkpointed run in DIR")->excludes(scene_name);
 
   auto* calibrate = app.add_subcommand("calibrate", "calibrate a model coefficient against a target");
   calibrate->require_subcommand(1);
@@ -77,6 +80,8 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (run->parsed() && common.scene.empty() && common.resume.empty())
+      throw CLI::ValidationError("run", "a scene name or --resume DIR is required");
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -20,6 +20,9 @@ class FrameSeries {
   template <int D>
   void write(const Particles<D>& particles, double time);
   std::size_t count() const { return entries_.size(); }
+  // The frames written so far (simulated time, file name), for checkpoints.
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
   const std::filesystem::path& folder() const { return folder_; }
 
  private:

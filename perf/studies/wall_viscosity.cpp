@@ -72,12 +72,16 @@ int study_wall_viscosity(const StudyOptions& options) {
     runs.push_back(run_impact(options, fmt::format("nu_wall_{:g}", nu), o));
     if (runs.back().failed) throw std::runtime_error("impact run failed: " + runs.back().failure);
   }
-  // The curves on a common time axis: each run's samples at the first run's times.
+  // The curves on a common time axis: each run's φ linearly interpolated to the first run's
+  // sample times (the runs' samples fall at slightly different times after their first contact).
   const auto& t = runs.front().t_ms;
   auto phi_at = [](const ImpactOutcome& r, double time) {
     const auto it = std::lower_bound(r.t_ms.begin(), r.t_ms.end(), time);
     if (it == r.t_ms.end()) return r.phi.back();
-    return r.phi[static_cast<std::size_t>(it - r.t_ms.begin())];
+    if (it == r.t_ms.begin()) return r.phi.front();
+    const std::size_t k = static_cast<std::size_t>(it - r.t_ms.begin());
+    const double w = (time - r.t_ms[k - 1]) / (r.t_ms[k] - r.t_ms[k - 1]);
+    return (1 - w) * r.phi[k - 1] + w * r.phi[k];
   };
   engine::io::CsvTable curves({"t_ms", "phi_nu_1e-2", "phi_nu_1e-4", "phi_nu_1e-6"});
   double max_gap_below_one = 0.0, t_first_one = 1e30;

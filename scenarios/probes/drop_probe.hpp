@@ -16,6 +16,8 @@ class DropProbe final : public Probe<D> {
   explicit DropProbe(std::optional<double> wall_top = std::nullopt) : wall_top_(wall_top) {}
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
+  void load(engine::io::BinaryReader& in) override { in.get(rows_); }
 
   struct Row {
     double t;

@@ -12,6 +12,8 @@ class EnergyProbe final : public Probe<D> {
  public:
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
+  void load(engine::io::BinaryReader& in) override { in.get(rows_); }
 
   struct Row {
     double t, kinetic, internal, cohesion, gravity;

@@ -90,6 +90,20 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
 }
 
 template <int D>
+void ImpactProbe<D>::save(engine::io::BinaryWriter& out) const {
+  out.put(rows_), out.put(contact_start_), out.put(last_contact_), out.put(liftoff_), out.put(switched_);
+  out.put(recent_phi_), out.put(phi_max_), out.put(t_phi_max_), out.put(initial_total_), out.put(initial_cohesion_);
+  out.put(lowest_in_contact_), out.put(snapshots_), out.put(next_snapshot_);
+}
+
+template <int D>
+void ImpactProbe<D>::load(engine::io::BinaryReader& in) {
+  in.get(rows_), in.get(contact_start_), in.get(last_contact_), in.get(liftoff_), in.get(switched_);
+  in.get(recent_phi_), in.get(phi_max_), in.get(t_phi_max_), in.get(initial_total_), in.get(initial_cohesion_);
+  in.get(lowest_in_contact_), in.get(snapshots_), in.get(next_snapshot_);
+}
+
+template <int D>
 bool ImpactProbe<D>::finished(const engine::Simulation<D>& sim) const {
   using Until = typename Config::Until;
   if (config_.until == Until::PhiMax) return switched_ && sim.time() - *switched_ >= 0.5e-3;

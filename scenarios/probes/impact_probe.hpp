@@ -45,6 +45,8 @@ class ImpactProbe final : public Probe<D> {
   void sample(engine::Simulation<D>& sim) override;
   bool finished(const engine::Simulation<D>& sim) const override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override;
+  void load(engine::io::BinaryReader& in) override;
 
   struct Row {
     double t;  // s since the start of the run

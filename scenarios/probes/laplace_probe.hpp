@@ -25,6 +25,8 @@ class LaplaceProbe final : public Probe<D> {
       : drops_(std::move(drops)), sigma_(sigma), k_(k), mu_(mu), tension_h_(tension_h), settle_time_(settle_time) {}
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(jumps_), out.put(max_speed_), out.put(t_); }
+  void load(engine::io::BinaryReader& in) override { in.get(jumps_), in.get(max_speed_), in.get(t_); }
 
   struct Result {
     std::vector<double> inverse_radius, pressure_jump;  // 1/m, Pa (time-averaged after settling)

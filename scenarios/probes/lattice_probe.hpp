@@ -17,6 +17,8 @@ class LatticeProbe final : public Probe<D> {
       : centre_(centre), half_width_(half_width), dx_(dx) {}
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(rows_), out.put(rdf_); }
+  void load(engine::io::BinaryReader& in) override { in.get(rows_), in.get(rdf_); }
 
   struct Row {
     double t, min_pair_distance_over_dx, clumped_fraction, kinetic;

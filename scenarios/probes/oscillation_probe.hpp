@@ -17,6 +17,8 @@ class OscillationProbe final : public Probe<D> {
   OscillationProbe(double sigma, double rho0, double radius) : sigma_(sigma), rho0_(rho0), radius_(radius) {}
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(t_), out.put(deformation_); }
+  void load(engine::io::BinaryReader& in) override { in.get(t_), in.get(deformation_); }
 
   struct Result {
     DampedCosine fit;

@@ -14,6 +14,8 @@ class ShapeProbe final : public Probe<2> {
   ShapeProbe(double dx, double rho0) : dx_(dx), rho0_(rho0) {}
   void sample(engine::Simulation<2>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
+  void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
+  void load(engine::io::BinaryReader& in) override { in.get(rows_); }
 
   struct Row {
     double t, mean_radius, circularity, equal_area_radius;
