@@ -1,0 +1,38 @@
+// Scene impact (scenarios/scenes/impact.cpp): regression values of short, coarse impacts, so that
+// any change in the numerics is noticed. These are not physics checks (the resolution is far too
+// coarse for that: see README, "Validation"); a change that moves them must say why in the README.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/command.hpp"
+
+namespace {
+nlohmann::json run_impact(int dim, const char* dx) {
+  const auto out = sph::test::scratch_folder("impact");
+  const auto r = sph::test::sphdrop(std::string("run impact --quiet --dim ") + std::to_string(dim) + " --set dx=" + dx +
+                                    " --set t_end=4e-3 --set frame_every=0 --out " + out.string());
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  std::filesystem::remove_all(out);
+  return summary;
+}
+}  // namespace
+
+TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
+  const auto s = run_impact(2, "0.08e-3");
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6312931719752513).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.551544843807708).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 1691);
+  CHECK(s["checksum"].get<std::string>() == "a889d95252c236d1");
+}
+
+TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
+  const auto s = run_impact(3, "0.2e-3");
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.4085465398505472).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.7472203223511986).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 848);
+  CHECK(s["checksum"].get<std::string>() == "2051bc94e370b234");
+}
