@@ -28,6 +28,7 @@ struct Model {
   double gamma = 7.0;
   double nu = 1e-6;      // m²/s
   double eta2_factor = 0.01;  // η² = 0.01 h² (MODEL.md fact 4)
+  double artificial_viscosity = 0.0;  // Monaghan's α; > 0 replaces the Morris term (dam break)
 
   // Cohesion (eq. 5, 6): p̃ = −k ρ̃² on a cubic B-spline of smoothing length h̃.
   bool cohesion = false;

@@ -17,6 +17,16 @@ inline double morris_viscosity_term(double mass_j, double nu, double F, double r
   return 4.0 * mass_j * nu * F * r2 / ((rho_i + rho_j) * (r2 + eta2));
 }
 
+// Monaghan (1992) artificial viscosity, the option peer codes use for the dam break: the
+// coefficient of x_ij in −m_j Π_ij ∇_i W_ij, with Π_ij = −α c0 h (v_ij·x_ij) / (ρ̄_ij (r² + η²))
+// for approaching pairs (v_ij·x_ij < 0) and 0 otherwise; ρ̄_ij = (ρ_i + ρ_j)/2.
+inline double artificial_viscosity_term(double mass_j, double alpha, double c0, double h, double vx, double r2,
+                                        double rho_i, double rho_j, double eta2, double F) {
+  if (vx >= 0.0) return 0.0;
+  const double pi_ij = -alpha * c0 * h * vx / (0.5 * (rho_i + rho_j) * (r2 + eta2));
+  return -mass_j * pi_ij * F;
+}
+
 // Van der Waals cohesion (eq. 6 second term) with p̃/ρ̃² = −k (MODEL.md fact 1): the coefficient
 // of x_ij in 2k m_j ∇_i W̃_ij. F̃ < 0, so it pulls i towards j.
 inline double cohesion_term(double mass_j, double k, double F_tension) {

@@ -196,7 +196,7 @@ void Simulation<D>::build_graph() {
       readers.push_back(*tension);
     }
 
-    const ViscosityModel viscosity{model_.nu, model_.eta2()};
+    const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
     std::vector<NodeId> forces;
     forces.push_back(graph_.add("fluid_forces", [=, this] {
       for_blocks(n, [&](IndexRange r) {
@@ -214,7 +214,8 @@ void Simulation<D>::build_graph() {
     }
     if (model_.wall) {
       forces.push_back(graph_.add("wall_forces", [=, this] {
-        const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag};
+        const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
+                                    model_.artificial_viscosity, model_.c0, model_.h};
         for_blocks(n, [&](IndexRange r) {
           wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
                          derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate);

@@ -12,6 +12,7 @@ const std::vector<std::unique_ptr<Scene>>& scene_registry() {
     s.push_back(make_laplace());
     s.push_back(make_square());
     s.push_back(make_lattice());
+    s.push_back(make_dam_break());
     return s;
   }();
   return scenes;

@@ -55,6 +55,29 @@ std::string params_toml(const ParamSet& params) {
 }
 
 namespace {
+// Throughput, for setting beside other codes: particle-steps per second, neighbours within the
+// pressure kernel's support per fluid particle (and within the cohesion kernel's, if any), and
+// the pair interactions per second of the pairwise loops at the final state's neighbour counts.
+template <int D>
+nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_time) {
+  const auto& p = sim.particles();
+  const auto& list = sim.neighbours();
+  const double narrow2 = std::pow(sim.model().narrow_support(), 2), wide2 = std::pow(sim.model().wide_support(), 2);
+  double near = 0, wide = 0, fluid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != engine::Kind::Fluid) continue;
+    fluid += 1;
+    for (auto j : list.of(i, engine::Segment::Near)) near += (p.position[i] - p.position[j]).squaredNorm() < narrow2;
+    if (sim.model().cohesion)
+      for (auto j : list.of(i, engine::Segment::FluidWide)) wide += (p.position[i] - p.position[j]).squaredNorm() < wide2;
+  }
+  const double steps = static_cast<double>(sim.steps());
+  return {{"particle_steps_per_s", wall_time > 0 ? p.size() * steps / wall_time : 0.0},
+          {"neighbours_per_fluid_particle", fluid > 0 ? near / fluid : 0.0},
+          {"cohesion_neighbours_per_fluid_particle", fluid > 0 ? wide / fluid : 0.0},
+          {"pairs_per_s", wall_time > 0 ? (near + wide) * steps / wall_time : 0.0}};
+}
+
 nlohmann::json stages_json(const engine::TaskGraph& graph) {
   double total = 0.0;
   for (const auto& t : graph.times()) total += t.seconds;
@@ -248,6 +271,7 @@ RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& opt
   summary["dt_limited_by"] = limits;
   summary["last_dt_s"] = sim.last_step().dt;
   summary["graph"] = sim.graph().node_names();
+  summary["performance"] = performance_json(sim, wall_time);
   summary["params"] = params_json(params);
   for (const auto& probe : setup.probes) probe->report(options.out, summary);
 

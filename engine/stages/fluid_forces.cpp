@@ -17,9 +17,13 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
         const double F = gradient_factor(W, r2);
+        const Vec<D> vij = velocity[i] - velocity[j];
         a += pressure_term(mass[j], pressure_over_density2[i], pressure_over_density2[j], F) * xij;
-        a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, density[i], density[j], viscosity.eta2) *
-             (velocity[i] - velocity[j]);
+        if (viscosity.alpha > 0)
+          a += artificial_viscosity_term(mass[j], viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(xij), r2,
+                                         density[i], density[j], viscosity.eta2, F) * xij;
+        else
+          a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, density[i], density[j], viscosity.eta2) * vij;
       },
       [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
 }

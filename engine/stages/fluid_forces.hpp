@@ -1,6 +1,7 @@
 #pragma once
-// Stage: fluid–fluid momentum exchange, pressure (eq. 2) and Morris viscosity with ν (eq. 3),
-// on the pressure kernel. Writes the acceleration of fluid particles; wall particles get zero.
+// Stage: fluid–fluid momentum exchange, pressure (eq. 2) and Morris viscosity with ν (eq. 3) or,
+// where α > 0, Monaghan's artificial viscosity instead, on the pressure kernel. Writes the
+// acceleration of fluid particles; wall particles get zero.
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -8,8 +9,10 @@
 namespace sph::engine {
 
 struct ViscosityModel {
-  double nu;    // m²/s
-  double eta2;  // m², η² = 0.01 h²
+  double nu;          // m²/s (Morris)
+  double eta2;        // m², η² = 0.01 h²
+  double alpha = 0;   // artificial viscosity α; > 0 replaces the Morris term
+  double c0 = 0, h = 0;
 };
 
 template <int D, class Kernel>

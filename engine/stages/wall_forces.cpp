@@ -30,6 +30,10 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
       [&](WallSum<D>& s, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
         const double F = gradient_factor(W, r2);
         s.pressure_acceleration += pressure_term(mass[j], push_only(i), push_only(j), F) * xij;
+        if (friction.alpha > 0)
+          s.pressure_acceleration += artificial_viscosity_term(mass[j], friction.alpha, friction.c0, friction.h,
+                                                               velocity[i].dot(xij), r2, density[i], density[j],
+                                                               friction.eta2, F) * xij;
         s.drag_rate -= morris_viscosity_term(mass[j], friction.nu_wall, F, r2, density[i],
                                              density[j], friction.eta2);
       },

@@ -7,6 +7,7 @@
 //    is a linear drag −λ_i v_i, λ_i = −Σ_wall 4 m_j ν' F r² / ((ρ_i + ρ_j)(r² + η²)) ≥ 0
 //    (MODEL.md fact 5). Explicit: added to the acceleration (λ_i output is 0). Implicit: λ_i is
 //    output and the integrator applies v ← v e^{−λΔt} exactly, stable at any Δt.
+//  - With α > 0, Monaghan's artificial viscosity against the wall particles (at rest), explicit.
 #include <span>
 
 #include "engine/model.hpp"
@@ -18,6 +19,7 @@ struct WallFriction {
   double nu_wall;  // m²/s
   double eta2;     // m²
   WallDrag drag;
+  double alpha = 0, c0 = 0, h = 0;  // artificial viscosity against the wall too, where α > 0
 };
 
 template <int D, class Kernel>

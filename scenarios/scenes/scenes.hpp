@@ -13,5 +13,6 @@ std::unique_ptr<Scene> make_laplace();
 std::unique_ptr<Scene> make_square();
 std::unique_ptr<Scene> make_impact();
 std::unique_ptr<Scene> make_lattice();
+std::unique_ptr<Scene> make_dam_break();
 
 }  // namespace sph::scenarios
