@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <limits>
 #include <cmath>
 
 #include "engine/diagnostics.hpp"
@@ -76,6 +77,24 @@ nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_ti
           {"neighbours_per_fluid_particle", fluid > 0 ? near / fluid : 0.0},
           {"cohesion_neighbours_per_fluid_particle", fluid > 0 ? wide / fluid : 0.0},
           {"pairs_per_s", wall_time > 0 ? (near + wide) * steps / wall_time : 0.0}};
+}
+
+// The final state's health: the largest relative density error of a fluid particle, the closest
+// fluid pair over dx, the largest speed.
+template <int D>
+nlohmann::json final_state_json(const engine::Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const auto& list = sim.neighbours();
+  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != engine::Kind::Fluid) continue;
+    density_error = std::max(density_error, std::abs(p.density[i] / sim.model().rho0 - 1.0));
+    speed2 = std::max(speed2, p.velocity[i].squaredNorm());
+    for (auto j : list.of(i, engine::Segment::FluidNear)) closest2 = std::min(closest2, (p.position[i] - p.position[j]).squaredNorm());
+  }
+  return {{"max_density_error", density_error},
+          {"min_pair_distance_over_dx", std::isfinite(closest2) ? nlohmann::json(std::sqrt(closest2) / sim.model().dx) : nlohmann::json(nullptr)},
+          {"max_speed_m_per_s", std::sqrt(speed2)}};
 }
 
 nlohmann::json stages_json(const engine::TaskGraph& graph) {
@@ -272,6 +291,7 @@ RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& opt
   summary["last_dt_s"] = sim.last_step().dt;
   summary["graph"] = sim.graph().node_names();
   summary["performance"] = performance_json(sim, wall_time);
+  summary["final_state"] = final_state_json(sim);
   summary["params"] = params_json(params);
   for (const auto& probe : setup.probes) probe->report(options.out, summary);
 

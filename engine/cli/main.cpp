@@ -10,6 +10,8 @@
 
 #include "commands.hpp"
 #include "perf/studies/calibrate_tension.hpp"
+#include "perf/studies/convergence.hpp"
+#include "perf/studies/stability.hpp"
 #include "perf/studies/table1.hpp"
 #include "perf/studies/wall_viscosity.hpp"
 #include "sphdrop_version.hpp"
@@ -71,7 +73,9 @@ int main(int argc, char** argv) {
 
   auto* study = app.add_subcommand("study", "a multi-run study");
   std::string study_name;
-  study->add_option("name", study_name, "wall-viscosity")->required()->check(CLI::IsMember({"wall-viscosity"}));
+  study->add_option("name", study_name, "wall-viscosity, convergence or stability")
+      ->required()
+      ->check(CLI::IsMember({"wall-viscosity", "convergence", "stability"}));
   add_scene_options(study);
 
   auto* plot = app.add_subcommand("plot", "turn an output folder into PNGs (perf/plots/plot_run.py)");
@@ -103,7 +107,13 @@ int main(int argc, char** argv) {
   if (table1->parsed())
     return cli::guarded([&] { return studies::sweep_table1(cli::study_options(common, "table1", "impact")); });
   if (study->parsed())
-    return cli::guarded([&] { return studies::study_wall_viscosity(cli::study_options(common, study_name, "impact")); });
+    return cli::guarded([&] {
+      const auto options = cli::study_options(common, study_name, "impact");
+      if (study_name == "convergence")
+        return studies::study_convergence(options, common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3});
+      if (study_name == "stability") return studies::study_stability(options);
+      return studies::study_wall_viscosity(options);
+    });
   if (plot->parsed()) return cli::guarded([&] { return cli::plot_command(plot_folder); });
   if (tension->parsed())
     return cli::guarded([&] {
