@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "perf/studies/adhesion.hpp"
 #include "perf/studies/calibrate_tension.hpp"
 #include "perf/studies/convergence.hpp"
 #include "perf/studies/stability.hpp"
@@ -73,9 +74,9 @@ int main(int argc, char** argv) {
 
   auto* study = app.add_subcommand("study", "a multi-run study");
   std::string study_name;
-  study->add_option("name", study_name, "wall-viscosity, convergence or stability")
+  study->add_option("name", study_name, "wall-viscosity, convergence, stability or adhesion")
       ->required()
-      ->check(CLI::IsMember({"wall-viscosity", "convergence", "stability"}));
+      ->check(CLI::IsMember({"wall-viscosity", "convergence", "stability", "adhesion"}));
   add_scene_options(study);
 
   auto* plot = app.add_subcommand("plot", "turn an output folder into PNGs (perf/plots/plot_run.py)");
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
       if (study_name == "convergence")
         return studies::study_convergence(options, common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3});
       if (study_name == "stability") return studies::study_stability(options);
+      if (study_name == "adhesion") return studies::study_adhesion(options);
       return studies::study_wall_viscosity(options);
     });
   if (plot->parsed()) return cli::guarded([&] { return cli::plot_command(plot_folder); });

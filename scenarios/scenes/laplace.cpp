@@ -16,9 +16,9 @@ class Laplace final : public SceneBase<Laplace> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("laplace");
-    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 4e-3, 0.05e-3, dim});
+    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 6e-3, 0.05e-3, dim});
     declare_fluid(p, 0.072);
-    declare_drop(p, 2.18e-3, 0.2e-3);  // d0: the largest drop
+    declare_drop(p, 5e-3, 0.2e-3);  // d0: the largest drop (R from 1.1 to 2.5 mm: R ≫ h̃)
     p.set("tension_diagnostics", "true");
     return p;
   }
@@ -31,7 +31,7 @@ class Laplace final : public SceneBase<Laplace> {
     SceneSetup<D> setup;
     std::vector<typename LaplaceProbe<D>::DropRange> drops;
     double x = 0.0;
-    for (const double fraction : {0.4, 0.55, 0.75, 1.0}) {
+    for (const double fraction : {0.44, 0.6, 0.8, 1.0}) {
       s.radius = fraction * largest;
       engine::Vec<D> centre = engine::Vec<D>::Zero();
       centre[0] = x + s.radius;
