@@ -17,7 +17,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("integrator", "kdk");
   p.define("dt", "0");
   p.define("dt_floor", "1e-3");
-  p.define("skin", "0.5");
+  p.define("skin", "0.3");
   p.define("search", "cell-list");
   p.define("escape", "stop");
   p.define("t_end", fmt::format("{:g}", d.t_end));

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"sphdrop: SPH simulation of a water drop hitting a superhydrophobic wall"};
   app.require_subcommand(0, 1);
+  app.fallthrough();  // --threads and --log-level may also follow the subcommand
   cli::CommonOptions common;
   app.set_version_flag("--version", std::string("sphdrop ") + sph::version);
   app.add_option("--log-level", common.log_level, "trace, debug, info, warn, error or off")

@@ -1,6 +1,7 @@
 // Scene impact (scenarios/scenes/impact.cpp): regression values of short, coarse impacts, so that
 // any change in the numerics is noticed. These are not physics checks (the resolution is far too
-// coarse for that: see README, "Validation"); a change that moves them must say why in the README.
+// coarse for that: see README); a change that moves them must say why in the README. History:
+// the neighbour-list skin went from 0.5 to 0.3 dx (lists re-ordered: φ_max moved by 5e-12).
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -23,16 +24,16 @@ nlohmann::json run_impact(int dim, const char* dx) {
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6312931719752513).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.551544843807708).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6312931719805828).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.551544843807605).epsilon(1e-12));
   CHECK(s["steps"].get<int>() == 1691);
-  CHECK(s["checksum"].get<std::string>() == "a889d95252c236d1");
+  CHECK(s["checksum"].get<std::string>() == "1374f58aeb7d4f52");
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.4085465398505472).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.7472203223511986).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.4085465398505461).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.747220322351196).epsilon(1e-12));
   CHECK(s["steps"].get<int>() == 848);
-  CHECK(s["checksum"].get<std::string>() == "2051bc94e370b234");
+  CHECK(s["checksum"].get<std::string>() == "7d765d5dbf316008");
 }
