@@ -28,3 +28,17 @@ for threads in 1 2; do
   "$build_dir/perf/bench_neighbours" --threads "$threads"
   echo
 done
+
+# ---- The whole step and each pairwise stage: particle-steps/s, pairs/s, shares ---------------
+section "Step and pairwise stages"
+build_target bench_step
+for dim in 2 3; do
+  for n in 10000 100000 1000000; do
+    steps=20
+    [[ $n -ge 1000000 ]] && steps=4
+    for threads in 1 2; do
+      "$build_dir/perf/bench_step" --dim "$dim" --n "$n" --threads "$threads" --steps "$steps"
+      echo
+    done
+  done
+done

@@ -136,6 +136,18 @@ int print_graph(const CommonOptions& options, std::ostream& out) {
 }
 
 namespace {
+scenarios::RunOptions run_options(const CommonOptions& options, std::filesystem::path out, int dim) {
+  scenarios::RunOptions run;
+  run.out = std::move(out);
+  run.force = options.force;
+  run.quiet = options.quiet;
+  run.threads = options.threads;
+  run.dim = dim;
+  run.checkpoint_every = options.checkpoint_every;
+  if (options.quiet) spdlog::set_level(spdlog::level::warn);
+  return run;
+}
+
 // `run --resume DIR`: the scene, dimension and parameters come from the checkpoint.
 int resume_command(const CommonOptions& options) {
   if (!options.assignments.empty() || !options.config.empty() || options.dim)
@@ -147,13 +159,7 @@ int resume_command(const CommonOptions& options) {
   as_scene.dim = header.dim;
   SceneRequest request = resolve_request(as_scene);
   apply_toml(toml::parse(header.params_toml), "checkpoint", request.params);
-  scenarios::RunOptions run;
-  run.out = options.resume;
-  run.quiet = options.quiet;
-  run.threads = options.threads;
-  run.dim = header.dim;
-  run.checkpoint_every = options.checkpoint_every;
-  if (options.quiet) spdlog::set_level(spdlog::level::warn);
+  const auto run = run_options(options, options.resume, header.dim);
   return scenarios::resume_scene(*request.scene, request.params, run, bytes).exit_code;
 }
 }  // namespace
@@ -161,14 +167,7 @@ int resume_command(const CommonOptions& options) {
 int run_command(const CommonOptions& options) {
   if (!options.resume.empty()) return resume_command(options);
   SceneRequest request = resolve_request(options);
-  scenarios::RunOptions run;
-  run.out = options.out.empty() ? "out/" + options.scene : options.out;
-  run.force = options.force;
-  run.quiet = options.quiet;
-  run.threads = options.threads;
-  run.dim = request.dim;
-  run.checkpoint_every = options.checkpoint_every;
-  if (options.quiet) spdlog::set_level(spdlog::level::warn);
+  const auto run = run_options(options, options.out.empty() ? "out/" + options.scene : options.out, request.dim);
   return scenarios::run_scene(*request.scene, request.params, run).exit_code;
 }
 
