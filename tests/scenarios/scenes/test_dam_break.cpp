@@ -1,0 +1,33 @@
+// Scene dam-break (scenarios/scenes/dam_break.cpp): a short, coarse dam break pinned (front and
+// checksum), and its graph holds only the stages it needs.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/command.hpp"
+#include "support/scenes.hpp"
+
+TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
+  const auto out = sph::test::scratch_folder("dam");
+  const auto r = sph::test::sphdrop("run dam-break --dim 2 --quiet --set dx=0.05 --set t_end=0.3 --out " + out.string());
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  // At T = 1.33 (t = 0.3 s) the front has run to Z = 1.79 (x = 1.79 a); Martin & Moyce measured
+  // Z ≈ 1.55 there: the coarse run is 16% ahead, as fine runs are by less (README, "The dam break").
+  CHECK(s["steps"].get<int>() == 1951);
+  CHECK(s["checksum"].get<std::string>() == "9422bb0c70aff65f");
+  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796204485).epsilon(1e-9));
+  std::filesystem::remove_all(out);
+}
+
+TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {
+  auto setup = sph::test::build_scene<2>("dam-break", {{"dx", "0.05"}});
+  const sph::engine::Simulation<2> sim(sph::engine::Particles<2>{}, setup.model);
+  auto names = sim.graph().node_names();
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"accelerations", "continuity", "equation_of_state", "fluid_forces", "gravity",
+                                          "neighbours", "time_step", "verlet_update", "wall_forces"});
+}
