@@ -1,0 +1,45 @@
+// The surface tension as users specify it, σ → k through the calibration table
+// (scenarios/tension.cpp), measured by the oscillation and laplace scenes at a coarse 2D
+// resolution, dx = 0.08 mm (twice the spacing the table was calibrated at).
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/command.hpp"
+
+namespace {
+nlohmann::json run(const std::string& args) {
+  const auto out = sph::test::scratch_folder("tension");
+  const auto r = sph::test::sphdrop(args + " --quiet --out " + out.string());
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  std::filesystem::remove_all(out);
+  return summary;
+}
+}  // namespace
+
+TEST_CASE("oscillation: a coarse 2D drop's mode-2 period is Rayleigh's with the calibrated k") {
+  const auto s = run("run oscillation --dim 2 --set dx=0.08e-3");
+  const auto& o = s["oscillation"];
+  MESSAGE("period " << o["period_ms"] << " ms, Rayleigh " << o["rayleigh_period_ms"] << " ms, fit R² " << o["fit_r_squared"]);
+  // Rayleigh: T = 2π / √(6σ/(ρR³)) = 10.88 ms for R = 1.09 mm. Calibrated at dx = 0.04 mm to
+  // 0.3%; at twice the spacing it comes out 2.7% long (measured), and repeated runs scatter by
+  // about 1.5%: 4.5% is the bound. Without calibration (the continuum k) it is 19% long.
+  CHECK(std::abs(o["period_error"].get<double>()) < 0.045);
+  CHECK(o["fit_r_squared"].get<double>() > 0.9);
+}
+
+TEST_CASE("laplace: coarse 2D drops' pressure jumps follow σ/R") {
+  const auto s = run("run laplace --dim 2 --set dx=0.08e-3");
+  const auto& l = s["laplace"];
+  MESSAGE("sigma_effective " << l["sigma_effective_N_per_m"] << " N/m, R² " << l["fit_r_squared"]);
+  // Four drops of 1.1 to 2.5 mm: the jump must fall as 1/R (a straight line in 1/R, R² > 0.95).
+  CHECK(l["fit_r_squared"].get<double>() > 0.95);
+  // Its slope is σ. At this spacing the cohesion's surface layer (2h̃ = 0.58 mm) is a large part
+  // of every drop and the slope comes out 26% low (measured); at dx = 0.04 mm it is within 10%
+  // (README). A cohesion of the wrong size (k off by 2) or sign falls outside ±40%.
+  CHECK(l["sigma_error"].get<double>() > -0.4);
+  CHECK(l["sigma_error"].get<double>() < 0.4);
+}
