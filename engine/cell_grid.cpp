@@ -52,28 +52,22 @@ std::uint64_t CellGrid<D>::morton(const Cell& c) {
 }
 
 template <int D>
-std::vector<std::uint32_t> spatial_order(const CellGrid<D>& grid, std::span<const Vec<D>> x,
-                                         std::span<const std::uint32_t> id) {
-  struct Key {
-    std::uint64_t cell;
-    std::uint32_t id, index;
-    bool operator<(const Key& o) const { return cell != o.cell ? cell < o.cell : id < o.id; }
-  };
-  std::vector<Key> keys(x.size());
+void spatial_order(const CellGrid<D>& grid, std::span<const Vec<D>> x, std::span<const std::uint32_t> id,
+                   std::vector<MortonKey>& keys, std::vector<std::uint32_t>& order) {
+  keys.resize(x.size());
   tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t i) {
     keys[i] = {CellGrid<D>::morton(grid.cell_of(x[i])), id[i], static_cast<std::uint32_t>(i)};
   });
   tbb::parallel_sort(keys.begin(), keys.end());  // keys are unique: the order is deterministic
-  std::vector<std::uint32_t> order(x.size());
+  order.resize(x.size());
   for (std::size_t n = 0; n < keys.size(); ++n) order[n] = keys[n].index;
-  return order;
 }
 
 template class CellGrid<2>;
 template class CellGrid<3>;
-template std::vector<std::uint32_t> spatial_order(const CellGrid<2>&, std::span<const Vec<2>>,
-                                                  std::span<const std::uint32_t>);
-template std::vector<std::uint32_t> spatial_order(const CellGrid<3>&, std::span<const Vec<3>>,
-                                                  std::span<const std::uint32_t>);
+template void spatial_order(const CellGrid<2>&, std::span<const Vec<2>>, std::span<const std::uint32_t>,
+                            std::vector<MortonKey>&, std::vector<std::uint32_t>&);
+template void spatial_order(const CellGrid<3>&, std::span<const Vec<3>>, std::span<const std::uint32_t>,
+                            std::vector<MortonKey>&, std::vector<std::uint32_t>&);
 
 }  // namespace sph::engine

@@ -36,10 +36,24 @@ class CellGrid {
 };
 
 // The order that sorts particles by the Morton key of their cell, ties broken by id, so the
-// result is the same whatever the thread count. Apply it with Particles::permute.
+// result is the same whatever the thread count. Apply it with Particles::permute. The
+// workspace form writes into `order` through `keys`, both reused from one call to the next.
+struct MortonKey {
+  std::uint64_t cell;
+  std::uint32_t id, index;
+  bool operator<(const MortonKey& o) const { return cell != o.cell ? cell < o.cell : id < o.id; }
+};
+template <int D>
+void spatial_order(const CellGrid<D>& grid, std::span<const Vec<D>> x, std::span<const std::uint32_t> id,
+                   std::vector<MortonKey>& keys, std::vector<std::uint32_t>& order);
 template <int D>
 std::vector<std::uint32_t> spatial_order(const CellGrid<D>& grid, std::span<const Vec<D>> x,
-                                         std::span<const std::uint32_t> id);
+                                         std::span<const std::uint32_t> id) {
+  std::vector<MortonKey> keys;
+  std::vector<std::uint32_t> order;
+  spatial_order(grid, x, id, keys, order);
+  return order;
+}
 
 extern template class CellGrid<2>;
 extern template class CellGrid<3>;

@@ -20,16 +20,16 @@ void CellListSearch<D>::build(std::span<const Vec<D>> points, double max_radius)
   origin_ = lo;
   const std::size_t cells = grid_->cell_count();
   cell_start_.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of(points.size());
+  cell_of_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    cell_of[i] = static_cast<std::uint32_t>(grid_->linear(grid_->cell_of(points[i])));
-    ++cell_start_[cell_of[i] + 1];
+    cell_of_[i] = static_cast<std::uint32_t>(grid_->linear(grid_->cell_of(points[i])));
+    ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(points.size());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   sorted_points_.resize(points.size());
   for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_points_[k] = points[sorted_[k]];
 }

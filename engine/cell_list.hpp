@@ -25,6 +25,7 @@ class CellListSearch final : public NeighbourSearch<D> {
   std::vector<std::uint32_t> cell_start_;  // points of cell c: sorted_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> sorted_;
   std::vector<Vec<D>> sorted_points_;      // points_[sorted_[k]], so a query reads them contiguously
+  std::vector<std::uint32_t> cell_of_, fill_;  // counting-sort scratch, kept between builds
 };
 
 // The bounding box of `points`, padded by `pad` on every side (a box of half-width pad for none).

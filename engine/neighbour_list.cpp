@@ -1,6 +1,5 @@
 #include "neighbour_list.hpp"
 
-#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
@@ -9,31 +8,27 @@ namespace sph::engine {
 
 namespace {
 constexpr std::size_t block_size = 256;  // particles per build block
-
-struct Block {
-  std::vector<NeighbourList::Row> rows;  // offsets local to the block
-  std::vector<std::uint32_t> index;
-};
 }  // namespace
 
 template <int D>
 void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,
                           std::span<const Kind> kind, double narrow_radius, double wide_radius,
-                          NeighbourList& out) {
+                          NeighbourList& out, NeighbourListWorkspace& workspace) {
   const std::size_t n = x.size();
   const double query_radius = std::max(narrow_radius, wide_radius);
   const double narrow2 = narrow_radius * narrow_radius;
   const std::size_t blocks = (n + block_size - 1) / block_size;
-  std::vector<Block> local(blocks);
-  tbb::enumerable_thread_specific<std::vector<Neighbour>> scratch;
+  auto& local = workspace.blocks;
+  local.resize(blocks);
 
   // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
   // the points, not on which thread builds it).
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    auto& found = scratch.local();
-    Block& blk = local[b];
+    auto& found = workspace.found.local();
+    auto& blk = local[b];
     const std::size_t first = b * block_size, last = std::min(n, first + block_size);
     blk.rows.resize(last - first);
+    blk.index.clear();
     for (std::size_t i = first; i < last; ++i) {
       auto& row = blk.rows[i - first];
       row.begin = row.fluid_begin = row.wide_begin = row.end = blk.index.size();
@@ -55,7 +50,8 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   });
 
   // Pass 2: scan block sizes to global offsets. Pass 3: copy blocks into place.
-  std::vector<std::uint64_t> block_offset(blocks + 1, 0);
+  auto& block_offset = workspace.block_offset;
+  block_offset.assign(blocks + 1, 0);
   for (std::size_t b = 0; b < blocks; ++b) block_offset[b + 1] = block_offset[b] + local[b].index.size();
   out.rows.resize(n);
   out.index.resize(block_offset[blocks]);
@@ -69,9 +65,9 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   });
 }
 
-template void build_neighbour_list(const NeighbourSearch<2>&, std::span<const Vec<2>>,
-                                   std::span<const Kind>, double, double, NeighbourList&);
-template void build_neighbour_list(const NeighbourSearch<3>&, std::span<const Vec<3>>,
-                                   std::span<const Kind>, double, double, NeighbourList&);
+template void build_neighbour_list(const NeighbourSearch<2>&, std::span<const Vec<2>>, std::span<const Kind>,
+                                   double, double, NeighbourList&, NeighbourListWorkspace&);
+template void build_neighbour_list(const NeighbourSearch<3>&, std::span<const Vec<3>>, std::span<const Kind>,
+                                   double, double, NeighbourList&, NeighbourListWorkspace&);
 
 }  // namespace sph::engine

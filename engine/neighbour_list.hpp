@@ -9,6 +9,8 @@
 // Wall–wall pairs are absent: wall particles do not move, so they add nothing to each other's
 // density rate, and cohesion (the wide cut-off) acts between fluid particles only (MODEL.md fact 2).
 // The radii include the skin; stages still test the kernel support.
+#include <oneapi/tbb/enumerable_thread_specific.h>
+
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -46,11 +48,31 @@ struct NeighbourList {
   std::size_t entries() const { return index.size(); }
 };
 
+// What a build gathers before it lays the list out: rows and entries per block of particles,
+// each thread's query results. Kept from one build to the next, so a warm rebuild allocates
+// nothing.
+struct NeighbourListWorkspace {
+  struct Block {
+    std::vector<NeighbourList::Row> rows;  // offsets local to the block
+    std::vector<std::uint32_t> index;
+  };
+  std::vector<Block> blocks;
+  std::vector<std::uint64_t> block_offset;
+  tbb::enumerable_thread_specific<std::vector<Neighbour>> found;
+};
+
 // Builds `out` from `search` (already built over `x`): narrow_radius serves the pressure kernel,
 // wide_radius (≥ narrow_radius, or 0 for none) the cohesion kernel.
 template <int D>
 void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,
                           std::span<const Kind> kind, double narrow_radius, double wide_radius,
-                          NeighbourList& out);
+                          NeighbourList& out, NeighbourListWorkspace& workspace);
+template <int D>
+void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,
+                          std::span<const Kind> kind, double narrow_radius, double wide_radius,
+                          NeighbourList& out) {
+  NeighbourListWorkspace workspace;
+  build_neighbour_list(search, x, kind, narrow_radius, wide_radius, out, workspace);
+}
 
 }  // namespace sph::engine

@@ -39,10 +39,11 @@ bool NeighbourRebuild<D>::update(Particles<D>& p, NeighbourList& list, bool forc
 
   const auto [lo, hi] = bounding_box<D>(p.position, radius);
   const CellGrid<D> grid(lo, hi, radius);
-  p.permute(spatial_order<D>(grid, p.position, p.id));
+  spatial_order<D>(grid, p.position, p.id, keys_, order_);
+  p.permute(order_, spare_);
 
   search_->build(p.position, radius);
-  build_neighbour_list<D>(*search_, p.position, p.kind, narrow, wide, list);
+  build_neighbour_list<D>(*search_, p.position, p.kind, narrow, wide, list, workspace_);
   built_at_ = p.position;
   ++rebuilds_;
   return true;

@@ -6,6 +6,7 @@
 // close the gap by at most the sum of their displacements).
 #include <memory>
 
+#include "cell_grid.hpp"
 #include "io/binary_stream.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
@@ -41,6 +42,11 @@ class NeighbourRebuild {
   std::unique_ptr<NeighbourSearch<D>> search_;
   std::vector<Vec<D>> built_at_;  // positions at the last build, in the sorted order
   std::size_t rebuilds_ = 0;
+  // Kept between rebuilds so that a warm rebuild allocates nothing.
+  std::vector<MortonKey> keys_;
+  std::vector<std::uint32_t> order_;
+  Particles<D> spare_;
+  NeighbourListWorkspace workspace_;
 };
 
 extern template class NeighbourRebuild<2>;

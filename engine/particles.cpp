@@ -6,13 +6,15 @@
 namespace sph::engine {
 
 template <int D>
-void Particles<D>::permute(std::span<const std::uint32_t> order) {
+void Particles<D>::permute(std::span<const std::uint32_t> order, Particles& spare) {
   if (order.size() != size()) throw std::invalid_argument("permute: order has the wrong length");
-  for_each_field([&](auto& field) {
-    std::remove_reference_t<decltype(field)> reordered(field.size());
-    for (std::size_t n = 0; n < order.size(); ++n) reordered[n] = field[order[n]];
-    field.swap(reordered);
-  });
+  zip_fields(
+      [&](auto& field, auto& reordered) {
+        reordered.resize(field.size());
+        for (std::size_t n = 0; n < order.size(); ++n) reordered[n] = field[order[n]];
+        field.swap(reordered);
+      },
+      *this, spare);
 }
 
 template <int D>

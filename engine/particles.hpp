@@ -44,18 +44,30 @@ struct Particles {
     tension_density.push_back(0.0);
   }
 
+  // Calls f with the same field of each of `sets`: the one list of fields.
+  template <class F, class... Sets>
+  static void zip_fields(F&& f, Sets&... sets) {
+    f(sets.id...), f(sets.kind...), f(sets.mass...), f(sets.position...), f(sets.velocity...),
+        f(sets.velocity_previous...), f(sets.density...), f(sets.density_previous...), f(sets.pressure...),
+        f(sets.tension_density...);
+  }
   template <class F>
   void for_each_field(F&& f) {
-    f(id), f(kind), f(mass), f(position), f(velocity), f(velocity_previous), f(density),
-        f(density_previous), f(pressure), f(tension_density);
+    zip_fields(f, *this);
   }
   template <class F>
   void for_each_field(F&& f) const {
     const_cast<Particles&>(*this).for_each_field([&](const auto& field) { f(field); });
   }
 
-  // Reorders every field so that new index n holds what old index order[n] held.
-  void permute(std::span<const std::uint32_t> order);
+  // Reorders every field so that new index n holds what old index order[n] held, writing
+  // through `spare` (whose arrays keep their capacity from one call to the next: no allocation
+  // once warm). The one-argument form uses a temporary spare.
+  void permute(std::span<const std::uint32_t> order, Particles& spare);
+  void permute(std::span<const std::uint32_t> order) {
+    Particles spare;
+    permute(order, spare);
+  }
 
   std::size_t count(Kind k) const;
 };

@@ -26,7 +26,7 @@ struct Options {
   long n = 100000;
   int threads = 0;
   int steps = 20;
-  double skin = 0.5;  // in dx
+  double skin = 0.3;  // in dx, the engine default
 };
 
 Options parse(int argc, char** argv) {

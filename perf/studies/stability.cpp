@@ -45,12 +45,21 @@ std::vector<Case> cases() {
       {"oblique impact, 45 degrees, 3D", "impact", 3, {{"dx", "0.2e-3"}, {"angle", "45"}, {"t_end", "6e-3"}, {"frame_every", "0"}}, "adaptive"},
       {"drop resting on the wall for 1 s", "drop-on-wall", 2, {{"dx", "0.1e-3"}, {"t_end", "1"}, {"sample_every", "5e-3"}}, "adaptive"},
       {"very coarse: d0/dx = 10", "impact", 2, {{"dx", "0.218e-3"}, {"frame_every", "0"}, {"t_end", "16e-3"}}, "adaptive"},
-      {"very fine: dx = 0.01 mm", "impact", 2, {{"dx", "0.01e-3"}, {"frame_every", "0"}, {"t_end", "0.5e-3"}}, "adaptive"},
+      {"very fine: dx = 0.01 mm", "impact", 2, {{"dx", "0.01e-3"}, {"frame_every", "0"}, {"t_end", "0.3e-3"}}, "adaptive"},
   };
+  // The kernel claim on the scenes themselves: clumping of a drop at rest (10 ms) and of the impact.
+  const Overrides still{{"dx", "0.08e-3"}, {"t_end", "10e-3"}, {"frame_every", "0"}};
+  for (const char* kernel : {"quintic-mod", "cubic"}) {
+    c.push_back({fmt::format("drop at rest, {} pressure kernel", kernel), "still-drop", 2, with(still, {{"kernel", kernel}}), "adaptive"});
+    c.push_back({fmt::format("impact, {} pressure kernel", kernel), "impact", 2, with(impact2d, {{"kernel", kernel}}), "adaptive"});
+  }
   for (const char* integrator : {"kdk", "verlet"})
-    for (const char* cfl : {"0.1", "0.2", "0.4"})
+    for (const char* cfl : {"0.1", "0.2", "0.4"}) {
       c.push_back({fmt::format("undamped oscillating drop, {}, cfl {}", integrator, cfl), "oscillation", 2,
                    with(oscillation, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl)});
+      c.push_back({fmt::format("impact, {}, cfl {}", integrator, cfl), "impact", 2,
+                   with(impact2d, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl)});
+    }
   return c;
 }
 
@@ -89,7 +98,7 @@ std::string outcome(const CaseResult& r) {
 int study_stability(const StudyOptions& options) {
   check_study(options, "impact");
   engine::io::CsvTable table({"case", "scene", "dim", "parameters", "time_step_policy", "steps", "limiting_criterion",
-                              "max_density_error", "energy_drift", "min_pair_distance_over_dx", "outcome"});
+                              "max_density_error", "energy_drift", "min_pair_distance_over_dx", "phi_max", "outcome"});
   nlohmann::json rows = nlohmann::json::array();
   int index = 0;
   for (const auto& c : cases()) {
@@ -105,6 +114,7 @@ int study_stability(const StudyOptions& options) {
                         std::to_string(s["steps"].get<long>()), most_frequent_limit(s["dt_limited_by"]),
                         format_number(f["max_density_error"].get<double>()), energy_drift(s),
                         f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
+                        s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
                         "\"" + result + "\""});
     rows.push_back({{"case", c.name}, {"outcome", result}, {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});
     fmt::print("{:<60} {}\n", c.name, result);
