@@ -80,20 +80,27 @@ nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_ti
 }
 
 // The final state's health: the largest relative density error of a fluid particle, the closest
-// fluid pair over dx, the largest speed.
+// fluid pair over dx, the fraction of fluid particles with a fluid neighbour closer than dx/2
+// (clumped: one close pair can be a transient collision, many are the pairing instability), the
+// largest speed.
 template <int D>
 nlohmann::json final_state_json(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const auto& list = sim.neighbours();
-  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0;
+  const double half_dx2 = 0.25 * sim.model().dx * sim.model().dx;
+  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0, fluid = 0, clumped = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
     density_error = std::max(density_error, std::abs(p.density[i] / sim.model().rho0 - 1.0));
     speed2 = std::max(speed2, p.velocity[i].squaredNorm());
-    for (auto j : list.of(i, engine::Segment::FluidNear)) closest2 = std::min(closest2, (p.position[i] - p.position[j]).squaredNorm());
+    double nearest2 = std::numeric_limits<double>::infinity();
+    for (auto j : list.of(i, engine::Segment::FluidNear)) nearest2 = std::min(nearest2, (p.position[i] - p.position[j]).squaredNorm());
+    closest2 = std::min(closest2, nearest2);
+    fluid += 1, clumped += nearest2 < half_dx2;
   }
   return {{"max_density_error", density_error},
           {"min_pair_distance_over_dx", std::isfinite(closest2) ? nlohmann::json(std::sqrt(closest2) / sim.model().dx) : nlohmann::json(nullptr)},
+          {"clumped_fraction", fluid > 0 ? clumped / fluid : 0.0},
           {"max_speed_m_per_s", std::sqrt(speed2)}};
 }
 

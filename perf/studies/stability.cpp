@@ -86,8 +86,8 @@ std::string outcome(const CaseResult& r) {
   const auto& s = r.summary;
   if (r.exit_code != 0) return "unstable: " + s.value("failure", std::string("exit code ") + std::to_string(r.exit_code));
   const auto& f = s["final_state"];
-  if (f["min_pair_distance_over_dx"].is_number() && f["min_pair_distance_over_dx"].get<double>() < 0.1)
-    return "unstable: particles clumped (closest pair below 0.1 dx)";
+  if (f["clumped_fraction"].get<double>() > 0.01)
+    return "unstable: particles clumped (over 1% have a neighbour closer than dx/2)";
   if (f["max_density_error"].get<double>() > 0.1) return "unstable: density error above 10%";
   if (s.contains("energy") && s["energy"]["drift_over_max_kinetic"].get<double>() > 1.0)
     return "unstable: energy grew by more than the largest kinetic energy";
@@ -98,7 +98,8 @@ std::string outcome(const CaseResult& r) {
 int study_stability(const StudyOptions& options) {
   check_study(options, "impact");
   engine::io::CsvTable table({"case", "scene", "dim", "parameters", "time_step_policy", "steps", "limiting_criterion",
-                              "max_density_error", "energy_drift", "min_pair_distance_over_dx", "phi_max", "outcome"});
+                              "max_density_error", "energy_drift", "min_pair_distance_over_dx", "clumped_fraction", "phi_max",
+                              "outcome"});
   nlohmann::json rows = nlohmann::json::array();
   int index = 0;
   for (const auto& c : cases()) {
@@ -114,6 +115,7 @@ int study_stability(const StudyOptions& options) {
                         std::to_string(s["steps"].get<long>()), most_frequent_limit(s["dt_limited_by"]),
                         format_number(f["max_density_error"].get<double>()), energy_drift(s),
                         f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
+                        format_number(f["clumped_fraction"].get<double>()),
                         s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
                         "\"" + result + "\""});
     rows.push_back({{"case", c.name}, {"outcome", result}, {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});

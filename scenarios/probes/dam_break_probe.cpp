@@ -25,7 +25,7 @@ void DamBreakProbe<D>::sample(engine::Simulation<D>& sim) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
     front = std::max(front, p.position[i][0]);
-    if (p.position[i][0] < dx_) height = std::max(height, p.position[i][D - 1]);
+    if (p.position[i][0] < band_) height = std::max(height, p.position[i][D - 1]);
   }
   rows_.push_back({sim.time(), front + 0.5 * dx_, height + 0.5 * dx_});
 }
@@ -58,11 +58,29 @@ void DamBreakProbe<D>::report(const std::filesystem::path& out, nlohmann::json& 
     if (e.T <= 3.0) worst = std::max(worst, std::abs(z / e.Z - 1.0)), sum += std::abs(z / e.Z - 1.0), ++counted;
   }
   comparison.write(out / "dam_break_vs_experiment.csv");
+  // The experiment's clock delay ΔT that minimises the mean error of Z(T − ΔT) up to T = 3.
+  double best_shift = 0.0, best_mean = std::numeric_limits<double>::infinity(), best_worst = 0.0;
+  for (double shift = 0.0; shift <= 0.6 + 1e-12; shift += 0.01) {
+    double s = 0.0, w = 0.0;
+    int n = 0;
+    for (const auto& e : martin_moyce_front()) {
+      if (e.T > 3.0) continue;
+      const double z = e.T - shift <= 0.0 ? 1.0 : front_at(e.T - shift);  // before the surge: Z = 1
+      if (!std::isfinite(z)) continue;
+      s += std::abs(z / e.Z - 1.0), w = std::max(w, std::abs(z / e.Z - 1.0)), ++n;
+    }
+    if (n == counted && n > 0 && s / n < best_mean) best_shift = shift, best_mean = s / n, best_worst = w;
+  }
+  auto number_or_null = [&](double v) { return counted ? nlohmann::json(v) : nlohmann::json(nullptr); };
   summary["dam_break"] = {
       {"experiment", "Martin & Moyce (1952), n^2 = 2"},
       {"points_compared_up_to_T3", counted},
-      {"max_relative_front_error_up_to_T3", counted ? nlohmann::json(worst) : nlohmann::json(nullptr)},
-      {"mean_relative_front_error_up_to_T3", counted ? nlohmann::json(sum / counted) : nlohmann::json(nullptr)},
+      {"max_relative_front_error_up_to_T3", number_or_null(worst)},
+      {"mean_relative_front_error_up_to_T3", number_or_null(sum / std::max(counted, 1))},
+      {"best_clock_delay_T", number_or_null(best_shift)},
+      {"best_clock_delay_s", number_or_null(best_shift / std::sqrt(2.0 * g_ / a_))},
+      {"max_relative_front_error_with_delay", number_or_null(best_worst)},
+      {"mean_relative_front_error_with_delay", number_or_null(best_mean)},
   };
 }
 

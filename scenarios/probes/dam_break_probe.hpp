@@ -1,8 +1,11 @@
 #pragma once
 // Probe: the dam break's surge front x(t) (the furthest fluid particle along the tank floor, plus
-// dx/2) and the column height at the left wall, in Martin & Moyce's dimensionless form
+// dx/2) and the column height at the left wall (the highest fluid particle within `band` of it:
+// a dynamic-boundary wall holds the fluid about h away), in Martin & Moyce's dimensionless form
 // Z = x/a, T = t √(2g/a), compared with their experiment (n² = 2) at every point up to T = 3.
-// Writes dam_break.csv.
+// Also reports the delay ΔT of the experiment's clock that fits the front best: the experiment
+// started its clock as the gate began to lift, so its surge starts late.
+// Writes dam_break.csv and dam_break_vs_experiment.csv.
 #include <vector>
 
 #include "scenarios/scene.hpp"
@@ -12,7 +15,8 @@ namespace sph::scenarios {
 template <int D>
 class DamBreakProbe final : public Probe<D> {
  public:
-  DamBreakProbe(double width, double gravity, double dx) : a_(width), g_(gravity), dx_(dx) {}
+  DamBreakProbe(double width, double gravity, double dx, double band)
+      : a_(width), g_(gravity), dx_(dx), band_(band) {}
   void sample(engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
@@ -27,7 +31,7 @@ class DamBreakProbe final : public Probe<D> {
   double front_at(double T) const;
 
  private:
-  double a_, g_, dx_;
+  double a_, g_, dx_, band_;
   std::vector<Row> rows_;
 };
 
