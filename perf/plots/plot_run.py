@@ -170,6 +170,27 @@ def plot_shape(folder, d):
     save(fig, folder / "shape.png")
 
 
+def plot_dam_break(folder, d):
+    """Surge front and column height against Martin & Moyce's front (dam_break_vs_experiment.csv)."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=FIGSIZE)
+    left.plot(d["T"], d["Z"], lw=2, label="sphdrop")
+    experiment = read_csv(folder / "dam_break_vs_experiment.csv")
+    if experiment:
+        left.plot(experiment["T"], experiment["Z_experiment"], "ks", ms=4, label="Martin & Moyce (1952), n² = 2")
+    left.set_xlabel("T = t √(2g/a)")
+    left.set_ylabel("surge front Z = x / a")
+    left.set_xlim(0, 3.5)
+    left.legend(fontsize=8)
+    right.plot(d["T"], d["H_over_2a"], lw=2, label="sphdrop")
+    right.set_xlabel("T = t √(2g/a)")
+    right.set_ylabel("column height at the wall H / 2a")
+    right.set_xlim(0, 3.5)
+    right.legend(fontsize=8)
+    for ax in (left, right):
+        ax.grid(alpha=0.3)
+    save(fig, folder / "dam_break.png")
+
+
 def main():
     folder = out_dir(__doc__)
     summary = read_json(folder / "summary.json")
@@ -189,7 +210,8 @@ def main():
     stages = read_json(folder / "stages.json").get("stages")
     if stages:
         plot_stages(folder, stages)
-    for name, plot in [("deformation", plot_deformation), ("laplace", plot_laplace), ("shape", plot_shape)]:
+    for name, plot in [("deformation", plot_deformation), ("laplace", plot_laplace), ("shape", plot_shape),
+                       ("dam_break", plot_dam_break)]:
         table = read_csv(folder / f"{name}.csv")
         if table:
             plot(folder, table)

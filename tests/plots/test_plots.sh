@@ -91,6 +91,14 @@ write_csv(wall / "wall_viscosity.csv", "t_ms,phi_nu_1e-2,phi_nu_1e-4,phi_nu_1e-6
 write_json(wall / "summary.json", {"verdicts": [
     "1. curves coincide while phi < 1: holds (largest gap 0.0100 in phi before the first reaches 1 at 2.00 ms; holds if < 0.02)",
     "2. larger nu' gives smaller phi_max: holds (phi_max 1.2, 1.3, 1.4 for nu' = 1e-2, 1e-4, 1e-6 m^2/s)"]})
+# A dam break.
+dam = work / "dam"
+write_json(dam / "summary.json", {"scene": "dam-break", "dim": 2})
+T = np.linspace(0, 3.5, 30)
+write_csv(dam / "dam_break.csv", "t_s,T,Z,column_height_m,H_over_2a",
+          [T / 4.43, T, 1 + 0.9 * T, 2 - 0.5 * T, 1 - 0.25 * T])
+write_csv(dam / "dam_break_vs_experiment.csv", "T,Z_experiment,Z_sphdrop,relative_error",
+          [np.array([0.41, 1.19, 2.2]), np.array([1.11, 1.44, 2.56]), np.array([1.2, 1.7, 2.9]), np.array([0.08, 0.18, 0.13])])
 (work / "empty").mkdir()
 EOF
 
@@ -110,6 +118,7 @@ run_and_check() {
 
 run_and_check plot_run.py "$work/impact" phi.png energy.png snapshots.png stages.png
 run_and_check plot_run.py "$work/probes" energy.png snapshots.png deformation.png laplace.png shape.png
+run_and_check plot_run.py "$work/dam" dam_break.png
 run_and_check plot_table1.py "$work/table1" table1.png fig5.png
 run_and_check plot_wall_viscosity.py "$work/wall" fig4.png
 for script in plot_run.py plot_table1.py plot_wall_viscosity.py; do
