@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/csv.hpp"
@@ -107,8 +108,11 @@ int study_stability(const StudyOptions& options) {
     o.dim = c.dim;
     const CaseResult r = run_case(o, c.scene, fmt::format("case{:02d}", index++), c.overrides);
     const auto& s = r.summary;
+    std::map<std::string, std::string> last;  // a later override wins, as in the run
+    for (const auto& [k, v] : c.overrides) last[k] = v;
     std::string parameters;
-    for (const auto& [k, v] : c.overrides) parameters += (parameters.empty() ? "" : " ") + k + "=" + v;
+    for (const auto& [k, v] : c.overrides)
+      if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
     const auto& f = s["final_state"];
     const std::string result = outcome(r);
     table.add_text_row({"\"" + c.name + "\"", c.scene, std::to_string(c.dim), "\"" + parameters + "\"", "\"" + c.policy + "\"",
