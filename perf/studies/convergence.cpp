@@ -99,17 +99,24 @@ int study_convergence(const StudyOptions& options, const std::vector<int>& dims)
                         format_number(r.run.phi_max / experiment_phi_max - 1.0), format_number(r.error_vs_finest),
                         format_number(r.l2_vs_finest)});
   table.write(options.out / "convergence.csv");
-  // The quickest run within the stated accuracy of its kernel's finest (the finest themselves
-  // excluded: they define the reference), per dimension.
+  // The quickest run within the stated accuracy of its kernel's finest, every finer run of the
+  // kernel within it too (a lucky coarse point of a non-monotone sequence does not count; the
+  // finest themselves are excluded: they define the reference), per dimension.
+  auto settled = [&](const Row& r) {
+    for (const auto& finer : rows)
+      if (finer.dim == r.dim && finer.kernel == r.kernel && finer.dx <= r.dx &&
+          std::abs(finer.error_vs_finest) > stated_accuracy)
+        return false;
+    return true;
+  };
   for (int dim : dims) {
     const Row* best = nullptr;
     for (const auto& r : rows)
-      if (r.dim == dim && r.l2_vs_finest > 0 && std::abs(r.error_vs_finest) <= stated_accuracy &&
-          (!best || r.run.wall_time_s < best->run.wall_time_s))
+      if (r.dim == dim && r.l2_vs_finest > 0 && settled(r) && (!best || r.run.wall_time_s < best->run.wall_time_s))
         best = &r;
     const std::string verdict =
         best ? fmt::format("{}D: {} at dx = {:g} mm is the quickest within {:.0f}% of its finest run's phi_max "
-                           "({:.1f} s, error {:+.2f}%)", dim, best->kernel, best->dx * 1e3, 100 * stated_accuracy,
+                           "and so is every finer run ({:.1f} s, error {:+.2f}%)", dim, best->kernel, best->dx * 1e3, 100 * stated_accuracy,
                            best->run.wall_time_s, 100 * best->error_vs_finest)
              : fmt::format("{}D: no coarser run is within {:.0f}% of its finest", dim, 100 * stated_accuracy);
     summary["quickest"].push_back(verdict);
