@@ -1,5 +1,8 @@
 #pragma once
 // Running the sphdrop binary from a test: exit code, stdout and stderr.
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -36,6 +39,18 @@ inline std::filesystem::path scratch_folder(const std::string& name) {
   const auto p = std::filesystem::temp_directory_path() / ("sphdrop-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   return p;
+}
+
+// Runs `build/sphdrop ARGS --quiet --out DIR` into a scratch folder, requires exit 0, and returns
+// the run's summary.json (the folder is removed).
+inline nlohmann::json run_summary(const std::string& args, const std::string& name) {
+  const auto out = scratch_folder(name);
+  const auto r = sphdrop(args + " --quiet --out " + out.string());
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out / "summary.json");
+  auto summary = nlohmann::json::parse(in);
+  std::filesystem::remove_all(out);
+  return summary;
 }
 
 }  // namespace sph::test

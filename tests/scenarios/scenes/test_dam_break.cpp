@@ -3,24 +3,18 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "support/command.hpp"
 #include "support/scenes.hpp"
 
 TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
-  const auto out = sph::test::scratch_folder("dam");
-  const auto r = sph::test::sphdrop("run dam-break --dim 2 --quiet --set dx=0.05 --set t_end=0.3 --out " + out.string());
-  REQUIRE(r.exit_code == 0);
-  std::ifstream in(out / "summary.json");
-  const auto s = nlohmann::json::parse(in);
+  const auto s = sph::test::run_summary("run dam-break --dim 2 --set dx=0.05 --set t_end=0.3", "dam");
   // At T = 1.33 (t = 0.3 s) the front has run to Z = 1.79 (x = 1.79 a); Martin & Moyce measured
-  // Z ≈ 1.55 there: the coarse run is 16% ahead, as fine runs are by less (README, "The dam break").
+  // Z ≈ 1.55 there: the coarse run is ahead, as the fine ones are (up to 20% at dx = 0.01 m; the
+  // README, "The dam break", explains the experiment's clock delay).
   CHECK(s["steps"].get<int>() == 1951);
   CHECK(s["checksum"].get<std::string>() == "9422bb0c70aff65f");
   CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796204485).epsilon(1e-9));
-  std::filesystem::remove_all(out);
 }
 
 TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {

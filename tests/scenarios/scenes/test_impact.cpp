@@ -11,14 +11,9 @@
 
 namespace {
 nlohmann::json run_impact(int dim, const char* dx) {
-  const auto out = sph::test::scratch_folder("impact");
-  const auto r = sph::test::sphdrop(std::string("run impact --quiet --dim ") + std::to_string(dim) + " --set dx=" + dx +
-                                    " --set t_end=4e-3 --set frame_every=0 --out " + out.string());
-  REQUIRE(r.exit_code == 0);
-  std::ifstream in(out / "summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  std::filesystem::remove_all(out);
-  return summary;
+  return sph::test::run_summary(std::string("run impact --dim ") + std::to_string(dim) + " --set dx=" + dx +
+                                    " --set t_end=4e-3 --set frame_every=0",
+                                "impact");
 }
 }  // namespace
 

@@ -9,15 +9,7 @@
 #include "support/command.hpp"
 
 namespace {
-nlohmann::json run(const std::string& args) {
-  const auto out = sph::test::scratch_folder("tension");
-  const auto r = sph::test::sphdrop(args + " --quiet --out " + out.string());
-  REQUIRE(r.exit_code == 0);
-  std::ifstream in(out / "summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  std::filesystem::remove_all(out);
-  return summary;
-}
+nlohmann::json run(const std::string& args) { return sph::test::run_summary(args, "tension"); }
 }  // namespace
 
 TEST_CASE("oscillation: a coarse 2D drop's mode-2 period is Rayleigh's with the calibrated k") {
