@@ -65,6 +65,7 @@ std::vector<ParamSpec> make_registry() {
       {"strain", T::Real, "", "initial uniform compression (<0) or stretch (>0) of the lattice", -0.5, 0.5},
       {"layout", T::Choice, "", "initial particle layout of a drop", 0, 0, false, false, {"shells", "lattice"}},
       {"relax_time", T::Real, "s", "damped relaxation of the drop before the run starts", 0, 1},
+      {"damping_rate", T::Real, "1/s", "uniform velocity damping dv/dt = -zeta v during the run (0 = none)", 0, 1e6},
       {"seed", T::Integer, "", "random seed", 0, 4294967295.0},
       {"fault_nan_step", T::Integer, "", "test hook: poison a velocity before this step (0 = off)", 0, 1e9},
   };

@@ -20,6 +20,7 @@ class Laplace final : public SceneBase<Laplace> {
     declare_fluid(p, 0.072);
     declare_drop(p, 5e-3, 0.2e-3);  // d0: the largest drop (R from 1.1 to 2.5 mm: R ≫ h̃)
     p.set("tension_diagnostics", "true");
+    p.define("damping_rate", "0");
     return p;
   }
   template <int D>
@@ -41,6 +42,7 @@ class Laplace final : public SceneBase<Laplace> {
       x += 2 * s.radius + 4 * s.model.tension_h + 4 * s.res.dx;  // beyond the cohesion's reach
     }
     setup.model = s.model;
+    setup.model.damping_rate = p.real("damping_rate");
     engine::Vec<D> lo = engine::Vec<D>::Constant(-2 * largest), hi = engine::Vec<D>::Constant(2 * largest);
     hi[0] = x + largest;
     set_domain<D>(setup.model, lo, hi);

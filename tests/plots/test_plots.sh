@@ -61,8 +61,8 @@ write_csv(probes / "energy.csv", "t_ms,kinetic_J,internal_J,cohesion_J,gravity_J
 fit = 0.1 * np.exp(-s / 10) * np.cos(s)
 write_csv(probes / "deformation.csv", "t_ms,deformation,fit", [s, fit + 0.005 * rng.standard_normal(s.size), fit])
 radius = np.array([0.5e-3, 0.75e-3, 1e-3])
-write_csv(probes / "laplace.csv", "radius_m,inverse_radius_per_m,pressure_jump_Pa,laplace_Pa",
-          [radius, 1 / radius, 0.144 / radius + 3, 0.144 / radius])
+write_csv(probes / "laplace.csv", "radius_m,inverse_radius_per_m,pressure_jump_Pa,local_pressure_jump_Pa,laplace_Pa",
+          [radius, 1 / radius, 0.144 / radius + 3, 0.1 / radius + 40, 0.144 / radius])
 write_csv(probes / "shape.csv", "t_ms,mean_radius_m,circularity,equal_area_radius_m",
           [s, 1e-3 + 2e-5 * np.exp(-s / 4), 1 - 0.1 * np.exp(-s / 4), np.full_like(s, 1e-3)])
 points = rng.uniform(-1e-3, 1e-3, (3000, 3))
