@@ -98,6 +98,12 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
         with(kdk_core, {"adhesion", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"gravity", "0"}}) ==
         with(kdk_core, {"cohesion", "wall_forces"}));
+  // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
+  const test::Overrides laplace{{"relax_time", "0"}, {"dx", "0.08e-3"}};
+  CHECK(graph_of<2>("laplace", laplace) == with(kdk_core, {"cohesion", "tension_density"}));
+  auto damped = laplace;
+  damped.emplace_back("damping_rate", "2500");
+  CHECK(graph_of<2>("laplace", damped) == with(kdk_core, {"cohesion", "damping", "tension_density"}));
   // The Verlet graph has one update stage and no density drift stage.
   CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"integrator", "verlet"}}) ==
         sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
