@@ -140,7 +140,7 @@ def plot_laplace(folder, d):
     line = np.linspace(0, 1.05 * x.max(), 50)
     law = line * np.mean(d["laplace_Pa"] / x)  # Δp = (D−1) σ / R: proportional to 1/R
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    ax.plot(x, jump, "o", label="sphdrop: pair virial")
+    ax.plot(x, jump, "o", label="sphdrop: virial pressure")
     if "local_pressure_jump_Pa" in d:
         ax.plot(x, d["local_pressure_jump_Pa"], "s", mfc="none", color="C2", label="sphdrop: local p − kρ̃²")
     ax.plot(line, law, "k--", lw=1, label="Laplace law (D−1) σ / R")
