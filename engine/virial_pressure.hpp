@@ -5,8 +5,8 @@
 // and cohesion (second term). The viscous pairs are left out (at rest they carry μ|∇v|, under
 // a pascal, and average out) and so are wall pairs: this is the bulk liquid's pressure.
 // In the continuum limit, at rest, it is p − k ρ̃²; but the discrete kernel sums Σ_j V_j r dW/dr
-// differ from −D by a few per cent at h/dx = 1.3, and against the bulk pressure p ≈ k ρ0² of
-// some kPa that is tens of Pa, as large as a Laplace jump. The virial is the momentum a plane
+// are not exactly −D, and against the bulk pressure p ≈ k ρ0² of 1.4–3.1 kPa an error of 1.5–3.5%
+// is the 36–51 Pa by which p − k ρ̃² and the virial differ in the laplace runs: a Laplace jump. The virial is the momentum a plane
 // through the bulk actually transmits, so it is what Laplace's law is about.
 #include <span>
 

@@ -11,6 +11,7 @@ namespace sph::scenarios {
 
 template <int D>
 void LaplaceProbe<D>::sample(engine::Simulation<D>& sim) {
+  if (sim.steps() == 0) return;  // no force pass yet: p/ρ² is not there for the virial
   const auto& p = sim.particles();
   virial_.resize(p.size());
   engine::virial_pressure<D>(sim, virial_);

@@ -24,19 +24,20 @@ TEST_CASE("oscillation: a coarse 2D drop's mode-2 period is Rayleigh's with the 
 }
 
 TEST_CASE("laplace: coarse 2D drops' pressure jumps follow σ/R") {
-  const auto s = run("run laplace --dim 2 --set dx=0.08e-3");
+  // Damped to static equilibrium, as the README measures it: undamped, the drops ring acoustically.
+  const auto s = run("run laplace --dim 2 --set dx=0.08e-3 --set damping_rate=2500");
   const auto& l = s["laplace"];
   MESSAGE("sigma_effective " << l["sigma_effective_N_per_m"] << " N/m (local p - k rho~^2: "
                              << l["local_sigma_effective_N_per_m"] << "), intercept " << l["fit_intercept_Pa"]
                              << " Pa, R² " << l["fit_r_squared"]);
   // Four drops of 1.1 to 2.5 mm: the jump must fall as 1/R (a straight line in 1/R, R² > 0.95).
   CHECK(l["fit_r_squared"].get<double>() > 0.95);
-  // Its slope is σ. With the virial pressure it comes out 5.6% low at this spacing (measured),
-  // and the averaging window moves it by a few per cent: ±15% is the bound. The local sum
-  // p − kρ̃², whose kernel-sum error scales with the 2.7 kPa background, reads 26% low here, and a
-  // cohesion of the wrong size (k off by 2) or sign falls far outside.
+  // Its slope is σ. With the virial pressure it comes out 9.0% high at this spacing (measured;
+  // 5.9% at dx = 0.04 mm, 6.2% low undamped): ±15% is the bound. A cohesion of the wrong size
+  // (k off by 2) or sign falls far outside.
   CHECK(std::abs(l["sigma_error"].get<double>()) < 0.15);
-  // A flat surface carries no jump: the fit's intercept (6 Pa measured; 36 Pa for the local sum)
-  // must stay below a quarter of the smallest jump (σ/R = 29 Pa for R = 2.5 mm).
+  // A flat surface carries no jump: the fit's intercept (−1.8 Pa measured; +27 Pa for the local
+  // sum p − kρ̃², whose kernel-sum error scales with the 3 kPa background; +6 Pa undamped) must
+  // stay below a quarter of the smallest jump (σ/R = 29 Pa for R = 2.5 mm).
   CHECK(std::abs(l["fit_intercept_Pa"].get<double>()) < 7.2);
 }
