@@ -18,7 +18,8 @@ void LaplaceProbe<D>::sample(engine::Simulation<D>& sim) {
   const std::size_t n = drops_.size();
   std::vector<double> virial(n, 0.0), local(n, 0.0), count(n, 0.0);
   const bool settled = sim.time() >= settle_time_;
-  if (profile_.empty()) profile_.resize(n);
+  if (profile_.empty())
+    for (const auto& drop : drops_) profile_.emplace_back(3 * profile_bins(drop), 0.0);
   double max_speed = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
@@ -33,9 +34,8 @@ void LaplaceProbe<D>::sample(engine::Simulation<D>& sim) {
         virial[d] += virial_[i], local[d] += local_i, count[d] += 1.0;
       const auto bin = static_cast<std::size_t>(r / profile_bin());
       if (settled && bin < profile_bins(drop)) {
-        auto& shell = profile_[d];
-        shell.resize(3 * profile_bins(drop), 0.0);
-        shell[3 * bin] += virial_[i], shell[3 * bin + 1] += local_i, shell[3 * bin + 2] += 1.0;
+        double* shell = &profile_[d][3 * bin];
+        shell[0] += virial_[i], shell[1] += local_i, shell[2] += 1.0;
       }
     }
   }
