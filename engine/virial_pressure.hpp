@@ -6,8 +6,9 @@
 // a pascal, and average out) and so are wall pairs: this is the bulk liquid's pressure.
 // In the continuum limit, at rest, it is p − k ρ̃²; but the discrete kernel sums Σ_j V_j r dW/dr
 // are not exactly −D, and against the bulk pressure p ≈ k ρ0² of 1.4–3.1 kPa an error of 1.5–3.5%
-// is the 36–51 Pa by which p − k ρ̃² and the virial differ in the laplace runs: a Laplace jump. The virial is the momentum a plane
-// through the bulk actually transmits, so it is what Laplace's law is about.
+// is the 36–51 Pa by which p − k ρ̃² and the virial differ in the laplace runs: a Laplace jump.
+// The virial is the momentum a plane through the bulk actually transmits, so it is what Laplace's
+// law is about.
 #include <span>
 
 #include "simulation.hpp"
