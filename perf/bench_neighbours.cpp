@@ -29,7 +29,7 @@ using namespace sph::engine;
 // The geometry of a typical scene, in units of the particle spacing dx.
 constexpr double spacing = 1.0;
 constexpr double jitter = 0.1 * spacing;          // breaks the lattice's exact distance ties
-constexpr double narrow_radius = 2.6 * spacing;   // 2h with h = 1.3 dx: pressure kernel support
+constexpr double narrow_radius = 2.6 * spacing;   // 2h with h = 1.3 dx (the 3D default until 2026-12-13)
 constexpr double wide_radius = 4.68 * spacing;    // 3.6h: cohesion kernel support
 constexpr std::uint64_t lattice_seed = 20240501;  // fixed: every run measures the same points
 constexpr double fluid_density = 1000.0;

@@ -43,7 +43,8 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// Water at the 3D impact's numerics: dx = 0.1 mm, h = 1.3 dx (2.0 dx in 2D), σ = 0.072 N/m.
+// Water at dx = 0.1 mm, h = 1.3 dx in 3D (the 3D default until 2026-12-13, kept so that the
+// figures in perf/RESULTS.md stay comparable; the default is now 2.0 dx) and 2.0 dx in 2D, σ = 0.072 N/m.
 engine::Model water(int dim, double dx, double skin) {
   engine::Model m;
   m.dx = dx;

@@ -4,11 +4,9 @@
 
 namespace sph::scenarios {
 
-double default_h_over_dx(int dim) { return dim == 2 ? 2.0 : 1.3; }
-
 void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("dx", fmt::format("{:g}", d.dx));
-  p.define("h_over_dx", fmt::format("{:g}", default_h_over_dx(d.dim)));
+  p.define("h_over_dx", fmt::format("{:g}", default_h_over_dx));
   p.define("kernel", "quintic-mod");
   p.define("tension_h_factor", "1.8");
   p.define("cohesion_form", "cancelled");

@@ -11,13 +11,13 @@ struct NumericsDefaults {
   double dx;            // m
   double t_end;         // s
   double sample_every;  // s
-  int dim;
 };
 
-// h/dx = 1.3 in 3D, 2.0 in 2D. Measured (README, "Surface tension"): with the modified quintic
-// at h/dx = 1.3 a 2D drop jams into a soft solid (a mode-2 oscillation sticks at its largest
-// deformation), while a 3D drop oscillates cleanly; at h/dx = 2.0 both do.
-double default_h_over_dx(int dim);
+// h/dx = 2.0 in 2D and 3D. Measured (README, "Surface tension"): at h/dx = 1.3 a 2D drop jams
+// into a soft solid (a mode-2 oscillation sticks at its largest deformation), and a 3D drop's
+// period depends on its size while its static (Laplace) σ is 26% below the dynamic one; at
+// h/dx = 2.0 a drop oscillates cleanly in both, and static and dynamic σ agree.
+inline constexpr double default_h_over_dx = 2.0;
 
 void declare_numerics(ParamSet& params, const NumericsDefaults& defaults);
 

@@ -16,6 +16,8 @@ def main(out):
           f"nu' = {p['nu_wall']:g} m^2/s (spreading), {p['nu_wall_recoil']:g} m^2/s (recoil)")
     print(f"  phi_max        {phi:.3f}   experiment 1.30 (Li 2010), paper 1.31: {100 * (phi / 1.30 - 1):+.1f}% "
           "against the experiment")
+    if "phi_spread_max" in s:
+        print(f"  spread         {s['phi_spread_max']:.3f}   the largest diameter of all the fluid over d0 (as seen from above)")
     print(f"  time of max    {t_max:.2f} ms   paper's timeline: maximum contact at ~{paper['t_phi_max_ms']} ms")
     if contact is None:
         print(f"  contact time   the drop had not left the wall at the end ({s['sim_time_s'] * 1e3:.1f} ms)")

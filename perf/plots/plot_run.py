@@ -19,6 +19,8 @@ def plot_phi(folder, phi, summary):
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.plot(t, phi["phi"][keep], lw=2, label="φ (contact line, sector mean)")
     ax.plot(t, phi["phi_extent"][keep], "--", lw=1, label="φ_extent (outermost contact particle)")
+    if "phi_spread" in phi:  # runs before 2026-12-13 lack it
+        ax.plot(t, phi["phi_spread"][keep], ":", lw=1.5, label="φ_spread (all fluid, as seen from above)")
     ax.axhline(EXPERIMENT_PHI_MAX, color="k", lw=1, label=f"experiment φ_max ≈ {EXPERIMENT_PHI_MAX:.2f} (Li 2010)")
     if summary.get("t_phi_max_ms") is not None:
         ax.plot(summary["t_phi_max_ms"], summary["phi_max"], "o", color="C3", label="sphdrop φ_max")

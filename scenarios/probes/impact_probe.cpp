@@ -15,43 +15,56 @@ namespace sph::scenarios {
 namespace {
 constexpr std::array<double, 5> paper_instants{0.0, 2e-3, 4.5e-3, 9.5e-3, 14.8e-3};  // s after contact
 constexpr double liftoff_confirmation = 0.2e-3;  // s without contact before lift-off is declared
+
+// φ of a set of lateral offsets: twice the mean over 16 azimuthal sectors (2D: the two sides) of the
+// outermost offset's distance from `centre`, plus dx (a particle stands for a cell of width dx); and
+// the same with the largest sector in place of the mean.
+template <int D>
+std::pair<double, double> sector_reach(const std::vector<engine::Vec<D>>& lateral, const engine::Vec<D>& centre,
+                                       double dx, double d0) {
+  if (lateral.empty()) return {0.0, 0.0};
+  constexpr int sectors = D == 2 ? 2 : 16;
+  std::array<double, sectors> reach{};
+  for (const auto& offset : lateral) {
+    const engine::Vec<D> r = offset - centre;
+    int sector;
+    if constexpr (D == 2) sector = r[0] < 0 ? 0 : 1;
+    else sector = std::min(sectors - 1, static_cast<int>((std::atan2(r[1], r[0]) + M_PI) / (2 * M_PI) * sectors));
+    reach[sector] = std::max(reach[sector], r.norm());
+  }
+  double mean_reach = 0.0;
+  for (double r : reach) mean_reach += r / sectors;
+  return {(2.0 * mean_reach + dx) / d0, (2.0 * *std::max_element(reach.begin(), reach.end()) + dx) / d0};
+}
+
+template <int D>
+engine::Vec<D> mean(const std::vector<engine::Vec<D>>& points) {
+  engine::Vec<D> sum = engine::Vec<D>::Zero();
+  for (const auto& x : points) sum += x;
+  return points.empty() ? sum : engine::Vec<D>(sum / static_cast<double>(points.size()));
+}
 }  // namespace
 
 template <int D>
 void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const double t = sim.time();
-  // Contact particles: their lateral offsets from the impact axis, and the patch's centre.
-  std::vector<engine::Vec<D>> lateral;
-  engine::Vec<D> centre = engine::Vec<D>::Zero();
+  // Lateral offsets from the impact axis of every fluid particle and of those in contact.
+  std::vector<engine::Vec<D>> lateral, lateral_contact;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
-    const double height = p.position[i][D - 1] - config_.wall_surface;
-    if (height >= config_.contact_height) continue;
-    lowest_in_contact_ = std::min(lowest_in_contact_, height);
     engine::Vec<D> offset = p.position[i] - config_.axis;
     offset[D - 1] = 0.0;
     lateral.push_back(offset);
-    centre += offset;
+    const double height = p.position[i][D - 1] - config_.wall_surface;
+    if (height >= config_.contact_height) continue;
+    lowest_in_contact_ = std::min(lowest_in_contact_, height);
+    lateral_contact.push_back(offset);
   }
-  const std::size_t contact = lateral.size();
-  double phi = 0.0, phi_extent = 0.0;
-  if (contact > 0) {
-    centre /= static_cast<double>(contact);
-    constexpr int sectors = D == 2 ? 2 : 16;
-    std::array<double, sectors> reach{};
-    for (const auto& offset : lateral) {
-      const engine::Vec<D> r = offset - centre;
-      int sector;
-      if constexpr (D == 2) sector = r[0] < 0 ? 0 : 1;
-      else sector = std::min(sectors - 1, static_cast<int>((std::atan2(r[1], r[0]) + M_PI) / (2 * M_PI) * sectors));
-      reach[sector] = std::max(reach[sector], r.norm());
-    }
-    double mean_reach = 0.0;
-    for (double r : reach) mean_reach += r / sectors;
-    phi = (2.0 * mean_reach + config_.dx) / config_.d0;
-    phi_extent = (2.0 * *std::max_element(reach.begin(), reach.end()) + config_.dx) / config_.d0;
-  }
+  const std::size_t contact = lateral_contact.size();
+  const auto [phi, phi_extent] = sector_reach<D>(lateral_contact, mean<D>(lateral_contact), config_.dx, config_.d0);
+  const double phi_spread = contact > 0 ? sector_reach<D>(lateral, mean<D>(lateral), config_.dx, config_.d0).first : 0.0;
+  if (phi_spread > phi_spread_max_) phi_spread_max_ = phi_spread, t_phi_spread_max_ = t;
   // The running mean over the last 5 samples belongs to the middle sample's time.
   recent_phi_.emplace_back(t, phi);
   if (recent_phi_.size() > 5) recent_phi_.erase(recent_phi_.begin());
@@ -63,7 +76,7 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
   const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
-  rows_.push_back({t, phi, phi_extent, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1], e.kinetic,
+  rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1], e.kinetic,
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.gravity,
                    initial_total_ - e.total()});
 
@@ -93,14 +106,14 @@ template <int D>
 void ImpactProbe<D>::save(engine::io::BinaryWriter& out) const {
   out.put(rows_), out.put(contact_start_), out.put(last_contact_), out.put(liftoff_), out.put(switched_);
   out.put(recent_phi_), out.put(phi_max_), out.put(t_phi_max_), out.put(initial_total_), out.put(initial_cohesion_);
-  out.put(lowest_in_contact_), out.put(snapshots_), out.put(next_snapshot_);
+  out.put(lowest_in_contact_), out.put(snapshots_), out.put(next_snapshot_), out.put(phi_spread_max_), out.put(t_phi_spread_max_);
 }
 
 template <int D>
 void ImpactProbe<D>::load(engine::io::BinaryReader& in) {
   in.get(rows_), in.get(contact_start_), in.get(last_contact_), in.get(liftoff_), in.get(switched_);
   in.get(recent_phi_), in.get(phi_max_), in.get(t_phi_max_), in.get(initial_total_), in.get(initial_cohesion_);
-  in.get(lowest_in_contact_), in.get(snapshots_), in.get(next_snapshot_);
+  in.get(lowest_in_contact_), in.get(snapshots_), in.get(next_snapshot_), in.get(phi_spread_max_), in.get(t_phi_spread_max_);
 }
 
 template <int D>
@@ -114,10 +127,10 @@ bool ImpactProbe<D>::finished(const engine::Simulation<D>& sim) const {
 template <int D>
 void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& summary) const {
   const double t0 = contact_start_.value_or(0.0);
-  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J",
+  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J",
                               "surface_J", "internal_J", "gravity_J", "dissipated_J"});
   for (const auto& r : rows_)
-    table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, static_cast<double>(r.contact), r.com_height, r.com_vertical_velocity,
+    table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height, r.com_vertical_velocity,
                    r.kinetic, r.surface, r.internal, r.gravity, r.dissipated});
   table.write(out / "phi.csv");
 
@@ -137,6 +150,8 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   summary["phi_max"] = phi_max_;
   summary["t_phi_max_ms"] = contact_start_ ? nlohmann::json(1e3 * (t_phi_max_ - t0)) : nlohmann::json(nullptr);
   summary["contact_time_ms"] = ms(liftoff_);
+  summary["phi_spread_max"] = phi_spread_max_;
+  summary["t_phi_spread_max_ms"] = contact_start_ ? nlohmann::json(1e3 * (t_phi_spread_max_ - t0)) : nlohmann::json(nullptr);
   nlohmann::json impact = {
       {"contact_started_at_s", contact_start_ ? nlohmann::json(*contact_start_) : nlohmann::json(nullptr)},
       {"contact_height_m", config_.contact_height},

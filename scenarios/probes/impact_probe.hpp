@@ -1,8 +1,8 @@
 #pragma once
 // Probe: a drop impact on a wall. At every sample:
 //  - contact: fluid particles whose centre is less than `contact_height` above the wall surface
-//    (h + dx/2: a drop resting on this wall rides 0.86 h (2D, h/dx = 2) to 1.0 h (3D, h/dx = 1.3)
-//    above it, measured on drop-on-wall; half a spacing more absorbs its fluctuation). t = 0 is
+//    (h + dx/2: a drop resting on this wall rides 0.82 h (3D) to 0.86 h (2D) above it at h/dx = 2,
+//    measured on drop-on-wall; half a spacing more absorbs its fluctuation). t = 0 is
 //    the first contact.
 //  - φ = wetted diameter / d0. 3D: twice the contact line's mean radius, the outermost contact
 //    particle's distance from the contact patch's centre averaged over 16 azimuthal sectors, plus
@@ -11,6 +11,10 @@
 //    contact), where moment-based widths read √3 too wide. φ_extent, the single outermost
 //    particle, is written too. φ_max and the recoil switch use φ averaged over 5 samples, so that
 //    a rim particle stepping in and out of the contact zone does not set them.
+//  - φ_spread: the same sector mean over every fluid particle, whatever its height, from the
+//    fluid's lateral centre: the spread diameter a top view sees (a sheet whose edge lifts off the
+//    contact zone still counts; so would a detached droplet), while the drop touches the wall. Its
+//    maximum is reported beside φ_max.
 //  - the wall-viscosity rule: ν' = nu_spread until the contact line recedes (φ below 98% of its
 //    maximum so far), nu_recoil from then on.
 //  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
@@ -50,7 +54,7 @@ class ImpactProbe final : public Probe<D> {
 
   struct Row {
     double t;  // s since the start of the run
-    double phi, phi_extent;
+    double phi, phi_extent, phi_spread;
     std::size_t contact;
     double com_height, com_vertical_velocity;
     double kinetic, surface, internal, gravity, dissipated;
@@ -65,7 +69,7 @@ class ImpactProbe final : public Probe<D> {
   std::vector<Row> rows_;
   std::optional<double> contact_start_, last_contact_, liftoff_, switched_;
   std::vector<std::pair<double, double>> recent_phi_;  // the last samples' (t, φ), for the running mean
-  double phi_max_ = 0.0, t_phi_max_ = 0.0;
+  double phi_max_ = 0.0, t_phi_max_ = 0.0, phi_spread_max_ = 0.0, t_phi_spread_max_ = 0.0;
   double initial_total_ = 0.0, initial_cohesion_ = 0.0, lowest_in_contact_ = 1e30;
   std::vector<std::pair<double, std::vector<engine::Vec<D>>>> snapshots_;
   std::size_t next_snapshot_ = 0;

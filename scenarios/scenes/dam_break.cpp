@@ -23,7 +23,7 @@ class DamBreak final : public SceneBase<DamBreak> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("dam-break");
-    declare_numerics(p, {dim == 2 ? 0.01 : 0.05, 0.8, 0.01, dim});
+    declare_numerics(p, {dim == 2 ? 0.01 : 0.05, 0.8, 0.01});
     p.set("h_over_dx", "1.41421356237");
     p.set("integrator", "verlet");
     p.set("escape", "remove");

@@ -25,7 +25,7 @@ class Lattice final : public SceneBase<Lattice> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("lattice");
-    declare_numerics(p, {0.1e-3, 2e-3, 0.05e-3, dim});
+    declare_numerics(p, {0.1e-3, 2e-3, 0.05e-3});
     declare_fluid(p, 0.0);
     p.set("nu", "0");
     p.set("c0", "20");

@@ -15,9 +15,9 @@ class Square final : public SceneBase<Square> {
   SceneInfo info() const override {
     return {"square", {2}, "a square of fluid relaxing into a circle of equal area under surface tension"};
   }
-  ParamSet parameters(int dim) const override {
+  ParamSet parameters(int) const override {
     ParamSet p("square");
-    declare_numerics(p, {0.04e-3, 30e-3, 0.5e-3, dim});
+    declare_numerics(p, {0.04e-3, 30e-3, 0.5e-3});
     declare_fluid(p, 0.072);
     p.define("d0", "2e-3");  // the side of the square
     return p;
