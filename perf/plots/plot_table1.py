@@ -8,6 +8,11 @@ from common import FIGSIZE, out_dir, plt, read_csv, read_json, save
 V0_RANGE = (0.45, 1.0)  # m/s, the span of the paper's Fig. 5
 
 
+def reached(t):
+    """Rows whose calibration reached the experiment (the others' ν' is only the last one tried)."""
+    return np.array([not v.startswith("not reachable") for v in t["verdict"]])
+
+
 def plot_phi_max(folder, t):
     fig, ax = plt.subplots(figsize=FIGSIZE)
     series = [("phi_max_experiment", "experiment (Li 2010)", "ko"),
@@ -16,6 +21,10 @@ def plot_phi_max(folder, t):
               ("phi_max_sphdrop_calibrated", "sphdrop, calibrated ν'", "D")]
     for column, label, style in series:
         ax.plot(t["We"], t[column], style, ms=7, mfc="none", mew=1.5, label=label)
+    short = ~reached(t)
+    if short.any():  # the calibrated marker there is the frictionless bound, not a match
+        ax.plot(t["We"][short], t["phi_max_sphdrop_calibrated"][short], "x", color="C3", ms=9,
+                label="not reachable: φ_max at the smallest ν' tried")
     ax.set_xlabel("Weber number We = ρ v0² d0 / σ (–)")
     ax.set_ylabel("maximum spreading ratio φ_max (–)")
     ax.set_title("Table 1: maximum spreading ratio")
@@ -33,11 +42,17 @@ def plot_fig5(folder, t, summary):
     fig, ax = plt.subplots(figsize=FIGSIZE)
     curves = [("nu_wall_paper", "fig5_parabola_paper", "paper", "C0", "s"),
               ("nu_wall_calibrated", "fig5_parabola", "sphdrop calibrated", "C1", "D")]
+    ok = reached(t)
     for column, key, name, color, marker in curves:
-        ax.plot(t["v0_m_per_s"], t[column], marker, color=color, ms=7, ls="none", label=f"{name} ν'")
+        keep = ok if column == "nu_wall_calibrated" else np.ones_like(ok)
+        ax.plot(t["v0_m_per_s"][keep], t[column][keep], marker, color=color, ms=7, ls="none", label=f"{name} ν'")
         fit = summary.get(key)
         if fit:
             ax.plot(v, fit["a"] + fit["b"] * v + fit["c"] * v**2, color=color, lw=1, label=parabola_label(name, fit))
+    for v0 in t["v0_m_per_s"][~ok]:
+        ax.axvline(v0, color="C1", ls=":", lw=1)
+    if (~ok).any():
+        ax.plot([], [], color="C1", ls=":", lw=1, label="sphdrop: no ν' reaches the experiment")
     ax.set_xlim(*V0_RANGE)
     ax.set_xlabel("impact speed v0 (m/s)")
     ax.set_ylabel("wall viscosity ν' (m²/s)")
