@@ -63,6 +63,27 @@ Energy energy(const Simulation<D>& sim) {
 }
 
 template <int D>
+double velocity_noise(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
+  const double support2 = W.support() * W.support();
+  const auto& list = sim.neighbours();
+  return sum_over<D>(p.size(), [&](std::size_t i) {
+    if (p.kind[i] != Kind::Fluid) return 0.0;
+    double weight = p.mass[i] * W.W(0.0);
+    Vec<D> mean = weight * p.velocity[i];
+    for (std::uint32_t j : list.of(i, Segment::FluidNear)) {
+      const double r2 = (p.position[i] - p.position[j]).squaredNorm();
+      if (r2 >= support2) continue;
+      const double w = p.mass[j] * W.W(std::sqrt(r2));
+      weight += w;
+      mean += w * p.velocity[j];
+    }
+    return 0.5 * p.mass[i] * (p.velocity[i] - mean / weight).squaredNorm();
+  });
+}
+
+template <int D>
 Vec<D> fluid_momentum(const Particles<D>& p) {
   return vector_sum_over<D>(p.size(), [&](std::size_t i) -> Vec<D> {
     return p.kind[i] == Kind::Fluid ? Vec<D>(p.mass[i] * p.velocity[i]) : Vec<D>(Vec<D>::Zero());
@@ -101,6 +122,7 @@ std::uint64_t checksum(const Particles<D>& p) {
 
 #define SPH_INSTANTIATE(D)                                       \
   template Energy energy<D>(const Simulation<D>&);               \
+  template double velocity_noise<D>(const Simulation<D>&);       \
   template Vec<D> fluid_momentum<D>(const Particles<D>&);        \
   template Vec<D> fluid_centre_of_mass<D>(const Particles<D>&);  \
   template double fluid_mass<D>(const Particles<D>&);            \

@@ -25,6 +25,14 @@ Vec<D> fluid_centre_of_mass(const Particles<D>& p);
 template <int D>
 double fluid_mass(const Particles<D>& p);
 
+// Kinetic energy of the particle-scale velocity noise, Σ_i ½ m_i |v_i − ṽ_i|² over the fluid (J),
+// ṽ_i the mean velocity of i and its fluid neighbours within the pressure kernel's support,
+// weighted by m_j W(r_ij) on a cubic B-spline of the same support. A smooth (linear) flow has
+// none in the bulk; motion that SPH cannot resolve (particles jostling about their neighbours'
+// mean) is counted here. It is part of the kinetic energy, not dissipated, and it spreads nothing.
+template <int D>
+double velocity_noise(const Simulation<D>& sim);
+
 // FNV-1a over position, velocity and density of every particle, in id order: equal states give
 // equal checksums whatever the sort order or thread count.
 template <int D>

@@ -201,7 +201,7 @@ def main():
     phi = read_csv(folder / "phi.csv")
     if phi:
         plot_phi(folder, phi, summary)
-        plot_energies(folder, phi, ["kinetic_J", "surface_J", "internal_J", "gravity_J", "dissipated_J"],
+        plot_energies(folder, phi, ["kinetic_J", "noise_J", "surface_J", "internal_J", "gravity_J", "dissipated_J"],
                       summary, "energy budget of the impact (t after first contact)")
     else:
         energy = read_csv(folder / "energy.csv")

@@ -56,7 +56,7 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<d
   double step_omega = 0.02 * best_omega, step_beta = 0.02 * best_omega;
   for (int iteration = 0; iteration < 200 && step_omega > 1e-9 * best_omega; ++iteration) {
     bool improved = false;
-    for (const auto [dw, db] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+    for (const auto& [dw, db] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
       const double omega = best_omega + dw * step_omega;
       const double beta = std::max(1e-4 * best_omega, best_beta + db * step_beta);
       const double sse = solve_linear(t, y, omega, beta).sse;

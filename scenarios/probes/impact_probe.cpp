@@ -77,6 +77,7 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
   rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1], e.kinetic,
+                   engine::velocity_noise(sim),
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.gravity,
                    initial_total_ - e.total()});
 
@@ -127,11 +128,11 @@ bool ImpactProbe<D>::finished(const engine::Simulation<D>& sim) const {
 template <int D>
 void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& summary) const {
   const double t0 = contact_start_.value_or(0.0);
-  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J",
+  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J", "noise_J",
                               "surface_J", "internal_J", "gravity_J", "dissipated_J"});
   for (const auto& r : rows_)
     table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height, r.com_vertical_velocity,
-                   r.kinetic, r.surface, r.internal, r.gravity, r.dissipated});
+                   r.kinetic, r.noise, r.surface, r.internal, r.gravity, r.dissipated});
   table.write(out / "phi.csv");
 
   std::filesystem::create_directories(out / "snapshots");

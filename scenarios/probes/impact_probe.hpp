@@ -20,7 +20,8 @@
 //  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
 //    the rebound: centre-of-mass height and vertical speed after lift-off.
 //  - energy budget: kinetic, surface (change of the cohesion pair potential, plus σ A0 of the
-//    initial sphere/disc), internal, gravity, and dissipated (what the total has lost).
+//    initial sphere/disc), internal, gravity, and dissipated (what the total has lost); and the
+//    part of the kinetic energy that is particle-scale noise (engine::velocity_noise).
 // Writes phi.csv and, at the paper's instants (0, 2, 4.5, 9.5, 14.8 ms after contact), the
 // fluid particles' positions in snapshots/ for plots.
 #include <optional>
@@ -57,7 +58,7 @@ class ImpactProbe final : public Probe<D> {
     double phi, phi_extent, phi_spread;
     std::size_t contact;
     double com_height, com_vertical_velocity;
-    double kinetic, surface, internal, gravity, dissipated;
+    double kinetic, noise, surface, internal, gravity, dissipated;
   };
   const std::vector<Row>& rows() const { return rows_; }
   std::optional<double> contact_start() const { return contact_start_; }

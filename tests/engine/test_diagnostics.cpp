@@ -1,0 +1,53 @@
+// engine::velocity_noise (engine/diagnostics.cpp): the kinetic energy of particle-scale velocity
+// noise, on a drop at rest given chosen velocity fields.
+#include <doctest/doctest.h>
+
+#include "engine/diagnostics.hpp"
+#include "support/scenes.hpp"
+
+using namespace sph;
+using engine::Vec;
+
+namespace {
+// A still drop of 2 mm (2D dx 0.05 mm, 3D 0.1 mm; h = 2 dx) with velocities v(position, id): its
+// velocity noise and its kinetic energy.
+template <int D, class Field>
+std::pair<double, double> noise_and_kinetic(Field&& field) {
+  auto setup = test::build_scene<D>("still-drop", {{"relax_time", "0"}, {"d0", "2e-3"}});
+  auto& p = setup.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field(p.position[i], p.id[i]);
+  engine::Simulation<D> sim(std::move(setup.particles), setup.model);
+  return {engine::velocity_noise(sim), engine::energy(sim).kinetic};
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("velocity noise: none in a uniform flow, little in a rotation, nearly all of random ±u", V,
+                   Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  const V u = V::Constant(0.3);  // m/s
+
+  // A uniform velocity is its own neighbourhood mean: nothing but rounding is left.
+  const auto [uniform_noise, uniform_kinetic] = noise_and_kinetic<D>([&](const V&, std::uint32_t) { return u; });
+  CHECK(uniform_kinetic > 0.0);
+  CHECK(uniform_noise <= 1e-20 * uniform_kinetic);
+
+  // A rigid rotation is linear in position: the weighted mean misses v_i only by ω × (centroid
+  // offset), zero where the neighbourhood is symmetric and under h within 2h of the free surface,
+  // so the noise share scales as (h/R)² (0.1 in 2D, 0.2 in 3D here). Measured: 0.02% (2D) and
+  // 0.2% (3D). A mean normalised wrongly, ṽ = c v, leaves (1 − c)² of it: over 2% for |1 − c| > 0.15.
+  const auto rotation = [](const V& x, std::uint32_t) {
+    V v = V::Zero();
+    v[0] = -1000.0 * x[1], v[1] = 1000.0 * x[0];  // ω = 1000 rad/s about the drop's centre (the origin)
+    return v;
+  };
+  const auto [rotation_noise, rotation_kinetic] = noise_and_kinetic<D>(rotation);
+  MESSAGE("rotation: noise / kinetic = " << rotation_noise / rotation_kinetic);
+  CHECK(rotation_noise < 0.02 * rotation_kinetic);
+
+  // Alternating ±u by particle id: the neighbours' mean is near zero, so nearly all the kinetic
+  // energy is noise (measured 99.9%; the self weight alone, some 4% of the mean, would keep 8%).
+  const auto [random_noise, random_kinetic] =
+      noise_and_kinetic<D>([&](const V&, std::uint32_t id) { return id % 2 ? u : V(-u); });
+  MESSAGE("random ±u: noise / kinetic = " << random_noise / random_kinetic);
+  CHECK(random_noise > 0.6 * random_kinetic);
+}
