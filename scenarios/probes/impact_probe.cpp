@@ -63,7 +63,8 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   }
   const std::size_t contact = lateral_contact.size();
   const auto [phi, phi_extent] = sector_reach<D>(lateral_contact, mean<D>(lateral_contact), config_.dx, config_.d0);
-  const double phi_spread = contact > 0 ? sector_reach<D>(lateral, mean<D>(lateral), config_.dx, config_.d0).first : 0.0;
+  const double phi_spread =
+      contact > 0 ? sector_reach<D>(lateral, mean<D>(lateral), config_.dx, config_.d0).first : 0.0;
   if (phi_spread > phi_spread_max_) phi_spread_max_ = phi_spread, t_phi_spread_max_ = t;
   // The running mean over the last 5 samples belongs to the middle sample's time.
   recent_phi_.emplace_back(t, phi);
@@ -76,8 +77,8 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
   const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
-  rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1], e.kinetic,
-                   engine::velocity_noise(sim),
+  rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1],
+                   e.kinetic, engine::velocity_noise(sim),
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.gravity,
                    initial_total_ - e.total()});
 
@@ -107,14 +108,16 @@ template <int D>
 void ImpactProbe<D>::save(engine::io::BinaryWriter& out) const {
   out.put(rows_), out.put(contact_start_), out.put(last_contact_), out.put(liftoff_), out.put(switched_);
   out.put(recent_phi_), out.put(phi_max_), out.put(t_phi_max_), out.put(initial_total_), out.put(initial_cohesion_);
-  out.put(lowest_in_contact_), out.put(snapshots_), out.put(next_snapshot_), out.put(phi_spread_max_), out.put(t_phi_spread_max_);
+  out.put(lowest_in_contact_), out.put(snapshots_), out.put(next_snapshot_);
+  out.put(phi_spread_max_), out.put(t_phi_spread_max_);
 }
 
 template <int D>
 void ImpactProbe<D>::load(engine::io::BinaryReader& in) {
   in.get(rows_), in.get(contact_start_), in.get(last_contact_), in.get(liftoff_), in.get(switched_);
   in.get(recent_phi_), in.get(phi_max_), in.get(t_phi_max_), in.get(initial_total_), in.get(initial_cohesion_);
-  in.get(lowest_in_contact_), in.get(snapshots_), in.get(next_snapshot_), in.get(phi_spread_max_), in.get(t_phi_spread_max_);
+  in.get(lowest_in_contact_), in.get(snapshots_), in.get(next_snapshot_);
+  in.get(phi_spread_max_), in.get(t_phi_spread_max_);
 }
 
 template <int D>
@@ -128,11 +131,12 @@ bool ImpactProbe<D>::finished(const engine::Simulation<D>& sim) const {
 template <int D>
 void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& summary) const {
   const double t0 = contact_start_.value_or(0.0);
-  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m", "com_vz_m_per_s", "kinetic_J", "noise_J",
-                              "surface_J", "internal_J", "gravity_J", "dissipated_J"});
+  engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m",
+                              "com_vz_m_per_s", "kinetic_J", "noise_J", "surface_J", "internal_J", "gravity_J",
+                              "dissipated_J"});
   for (const auto& r : rows_)
-    table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height, r.com_vertical_velocity,
-                   r.kinetic, r.noise, r.surface, r.internal, r.gravity, r.dissipated});
+    table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height,
+                   r.com_vertical_velocity, r.kinetic, r.noise, r.surface, r.internal, r.gravity, r.dissipated});
   table.write(out / "phi.csv");
 
   std::filesystem::create_directories(out / "snapshots");
@@ -152,7 +156,7 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   summary["t_phi_max_ms"] = contact_start_ ? nlohmann::json(1e3 * (t_phi_max_ - t0)) : nlohmann::json(nullptr);
   summary["contact_time_ms"] = ms(liftoff_);
   summary["phi_spread_max"] = phi_spread_max_;
-  summary["t_phi_spread_max_ms"] = contact_start_ ? nlohmann::json(1e3 * (t_phi_spread_max_ - t0)) : nlohmann::json(nullptr);
+  summary["t_phi_spread_max_ms"] = ms(contact_start_ ? std::optional<double>(t_phi_spread_max_) : std::nullopt);
   nlohmann::json impact = {
       {"contact_started_at_s", contact_start_ ? nlohmann::json(*contact_start_) : nlohmann::json(nullptr)},
       {"contact_height_m", config_.contact_height},
