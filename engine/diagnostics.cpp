@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "kernels/cubic_spline.hpp"
+#include "pair_loop.hpp"
 #include "parallel.hpp"
 #include "stages/equation_of_state.hpp"
 
@@ -66,21 +67,28 @@ template <int D>
 double velocity_noise(const Simulation<D>& sim) {
   const auto& p = sim.particles();
   const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
-  const double support2 = W.support() * W.support();
-  const auto& list = sim.neighbours();
-  return sum_over<D>(p.size(), [&](std::size_t i) {
-    if (p.kind[i] != Kind::Fluid) return 0.0;
-    double weight = p.mass[i] * W.W(0.0);
-    Vec<D> mean = weight * p.velocity[i];
-    for (std::uint32_t j : list.of(i, Segment::FluidNear)) {
-      const double r2 = (p.position[i] - p.position[j]).squaredNorm();
-      if (r2 >= support2) continue;
-      const double w = p.mass[j] * W.W(std::sqrt(r2));
-      weight += w;
-      mean += w * p.velocity[j];
-    }
-    return 0.5 * p.mass[i] * (p.velocity[i] - mean / weight).squaredNorm();
-  });
+  const std::span<const Vec<D>> x(p.position);
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  struct WeightedSum {
+    double weight = 0.0;
+    Vec<D> momentum = Vec<D>::Zero();  // Σ_j m_j W_ij v_j
+  };
+  return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
+    double noise = 0.0;
+    gather_pairs<WeightedSum, D>(
+        range, sim.neighbours(), Segment::FluidNear, W.support(), x, fluid,
+        [&](WeightedSum& s, std::size_t, std::uint32_t j, const Vec<D>&, double r2) {
+          const double w = p.mass[j] * W.W(std::sqrt(r2));
+          s.weight += w, s.momentum += w * p.velocity[j];
+        },
+        [&](std::size_t i, const WeightedSum& s) {
+          if (!fluid(i)) return;
+          const double self = p.mass[i] * W.W(0.0);  // i is part of its own neighbourhood mean
+          const Vec<D> mean = (s.momentum + self * p.velocity[i]) / (s.weight + self);
+          noise += 0.5 * p.mass[i] * (p.velocity[i] - mean).squaredNorm();
+        });
+    return noise;
+  }, [](double a, double b) { return a + b; });
 }
 
 template <int D>
