@@ -40,8 +40,13 @@ Energy energy(const Simulation<D>& sim) {
   e.kinetic = sum_over<D>(n, [&](std::size_t i) {
     return fluid(i) ? 0.5 * p.mass[i] * p.velocity[i].squaredNorm() : 0.0;
   });
+  const bool clipped = m.tait_tension == TaitTension::Clipped;
   e.internal = sum_over<D>(n, [&](std::size_t i) {
-    return fluid(i) ? p.mass[i] * eos.internal_energy(p.density[i]) : 0.0;
+    if (!fluid(i)) return 0.0;
+    return p.mass[i] * (clipped ? eos.compression_energy(p.density[i]) : eos.internal_energy(p.density[i]));
+  });
+  e.wall_internal = sum_over<D>(n, [&](std::size_t i) {
+    return p.kind[i] == Kind::Wall ? p.mass[i] * eos.internal_energy(p.density[i]) : 0.0;
   });
   e.gravity = sum_over<D>(n, [&](std::size_t i) {
     return fluid(i) ? p.mass[i] * m.gravity * p.position[i][D - 1] : 0.0;
@@ -92,6 +97,33 @@ double velocity_noise(const Simulation<D>& sim) {
 }
 
 template <int D>
+double clumped_fraction(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const double half_dx = 0.5 * sim.model().dx;
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  const double clumped = reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
+    double count = 0.0;
+    gather_pairs<bool, D>(
+        range, sim.neighbours(), Segment::FluidNear, half_dx, std::span<const Vec<D>>(p.position), fluid,
+        [](bool& close, std::size_t, std::uint32_t, const Vec<D>&, double) { close = true; },
+        [&](std::size_t i, bool close) { count += fluid(i) && close; });
+    return count;
+  }, [](double a, double b) { return a + b; });
+  const double fluid_count = sum_over<D>(p.size(), [&](std::size_t i) { return fluid(i) ? 1.0 : 0.0; });
+  return fluid_count > 0 ? clumped / fluid_count : 0.0;
+}
+
+template <int D>
+double tension_fraction(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const double tension = sum_over<D>(p.size(), [&](std::size_t i) {
+    return p.kind[i] == Kind::Fluid && p.pressure[i] < 0.0 ? 1.0 : 0.0;
+  });
+  const double fluid = sum_over<D>(p.size(), [&](std::size_t i) { return p.kind[i] == Kind::Fluid ? 1.0 : 0.0; });
+  return fluid > 0 ? tension / fluid : 0.0;
+}
+
+template <int D>
 Vec<D> fluid_momentum(const Particles<D>& p) {
   return vector_sum_over<D>(p.size(), [&](std::size_t i) -> Vec<D> {
     return p.kind[i] == Kind::Fluid ? Vec<D>(p.mass[i] * p.velocity[i]) : Vec<D>(Vec<D>::Zero());
@@ -131,6 +163,8 @@ std::uint64_t checksum(const Particles<D>& p) {
 #define SPH_INSTANTIATE(D)                                       \
   template Energy energy<D>(const Simulation<D>&);               \
   template double velocity_noise<D>(const Simulation<D>&);       \
+  template double clumped_fraction<D>(const Simulation<D>&);     \
+  template double tension_fraction<D>(const Simulation<D>&);     \
   template Vec<D> fluid_momentum<D>(const Particles<D>&);        \
   template Vec<D> fluid_centre_of_mass<D>(const Particles<D>&);  \
   template double fluid_mass<D>(const Particles<D>&);            \

@@ -9,10 +9,12 @@ namespace sph::engine {
 
 struct Energy {
   double kinetic = 0.0;   // Σ ½ m v²
-  double internal = 0.0;  // Σ m e(ρ), Tait: de/dρ = p/ρ² (J)
+  double internal = 0.0;  // Σ m e(ρ) over the fluid, Tait: de/dρ = p/ρ² (J); with tension
+                          // clipped, the compression part alone (de/dρ = max(p, 0)/ρ²)
+  double wall_internal = 0.0;  // the same over the wall's particles: compression the wall stores
   double cohesion = 0.0;  // pair potential −k Σ_i Σ_{j≠i} m_i m_j W̃_ij, whose gradient is the cohesion force
   double gravity = 0.0;   // Σ m g z
-  double total() const { return kinetic + internal + cohesion + gravity; }
+  double total() const { return kinetic + internal + wall_internal + cohesion + gravity; }
 };
 
 template <int D>
@@ -32,6 +34,14 @@ double fluid_mass(const Particles<D>& p);
 // mean) is counted here. It is part of the kinetic energy, not dissipated, and it spreads nothing.
 template <int D>
 double velocity_noise(const Simulation<D>& sim);
+
+// The fraction of fluid particles with a fluid neighbour closer than dx/2 (clumped: one close
+// pair is a collision, many are the pairing instability), and the fraction whose Tait pressure
+// is negative (in tension).
+template <int D>
+double clumped_fraction(const Simulation<D>& sim);
+template <int D>
+double tension_fraction(const Simulation<D>& sim);
 
 // FNV-1a over position, velocity and density of every particle, in id order: equal states give
 // equal checksums whatever the sort order or thread count.

@@ -15,6 +15,11 @@ enum class WallDrag { Implicit, Explicit };
 // p̃/ρ̃² = −k (MODEL.md fact 1), which needs no ρ̃.
 enum class CohesionForm { Cancelled, General };
 enum class EscapePolicy { Stop, Remove };
+// Where the Tait equation's tension (p < 0) acts between fluid particles: through the pressure
+// kernel as eq. 6 has it; nowhere (p⁺ = max(p, 0), the internal energy clipped to match); or
+// through the cohesion's cubic B-spline W̃, whose W̃'' < 0 inside r < 1.2 h keeps close pairs
+// apart under tension (the paper's reason for giving tension its own kernel).
+enum class TaitTension { PressureKernel, Clipped, TensionKernel };
 
 struct Model {
   // Resolution (m).
@@ -29,6 +34,13 @@ struct Model {
   double nu = 1e-6;      // m²/s
   double eta2_factor = 0.01;  // η² = 0.01 h² (MODEL.md fact 4)
   double artificial_viscosity = 0.0;  // Monaghan's α; > 0 replaces the Morris term (dam break)
+  TaitTension tait_tension = TaitTension::PressureKernel;
+  // δ-SPH density diffusion between fluid particles (Molteni & Colagrossi 2009, with the
+  // hydrostatic part removed as Fourtakas et al. 2019 do): δ, 0 = none.
+  double density_diffusion = 0.0;
+  // Monaghan's (2000) artificial stress where p < 0: ε, 0 = none (exponent n = 4, reference
+  // spacing dx).
+  double artificial_stress = 0.0;
 
   // Cohesion (eq. 5, 6): p̃ = −k ρ̃² on a cubic B-spline of smoothing length h̃.
   bool cohesion = false;
@@ -42,6 +54,7 @@ struct Model {
   bool wall = false;
   double wall_viscosity = 0.0;    // m²/s; scenes may change it between steps
   WallDrag wall_drag = WallDrag::Implicit;
+  bool tangential_wall_friction = false;  // ν' drags the velocity along the wall only
 
   // Optional fluid–wall attraction (the paper's Fig. 6): a = 2 k_a Σ_wall m_j ∇W_a(r; h).
   bool adhesion = false;

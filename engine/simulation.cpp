@@ -8,6 +8,7 @@
 #include "stages/adhesion.hpp"
 #include "stages/cohesion.hpp"
 #include "stages/continuity.hpp"
+#include "stages/density_diffusion.hpp"
 #include "stages/damping.hpp"
 #include "stages/equation_of_state.hpp"
 #include "stages/fluid_forces.hpp"
@@ -24,7 +25,9 @@ void Derivatives<D>::resize(std::size_t n) {
   density_rate.assign(n, 0.0);
   drag_rate.assign(n, 0.0);
   pressure_over_density2.assign(n, 0.0);
-  for (auto* v : {&fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
+  tension_over_density2.assign(n, 0.0);
+  diffusion_rate.assign(n, 0.0);
+  for (auto* v : {&drag_normal, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
                   &adhesion_acceleration, &acceleration})
     v->assign(n, Vec<D>::Zero());
 }
@@ -126,6 +129,10 @@ void Simulation<D>::build_graph() {
   const double wall_floor = model_.rho0;
   const bool kdk = model_.integrator == Integrator::KickDriftKick;
   auto doubles = [](auto& v) { return as_doubles<D>(std::span<const Vec<D>>(v)); };
+  const bool tangential = model_.wall && model_.tangential_wall_friction;
+  auto drag_normal = [this, tangential] {
+    return tangential ? std::span<Vec<D>>(derivatives_.drag_normal) : std::span<Vec<D>>();
+  };
 
   kernels::with_kernel<D>(model_.pressure_kernel, model_.h, [&](auto W) {
     const kernels::CubicSpline<D> W_tension(model_.tension_h > 0 ? model_.tension_h : model_.h);
@@ -136,7 +143,7 @@ void Simulation<D>::build_graph() {
       start.push_back(graph_.add("kdk_open", [=, this] {
         const double dt = last_step_.dt;
         for_blocks(n, [&](IndexRange r) {
-          kdk_open<D>(r, dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
+          kdk_open<D>(r, dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate, drag_normal(),
                       particles_.position, particles_.velocity);
         });
         time_ += dt;
@@ -178,12 +185,41 @@ void Simulation<D>::build_graph() {
       }, {neighbours}));
     }
 
+    // Tait tension kept out of the pressure kernel (clipped, or routed through W̃), and the
+    // tension field the tension kernel or the artificial stress reads.
+    const bool split_tension = model_.tait_tension != TaitTension::PressureKernel;
+    const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
+    const bool tension_field = routed_tension || model_.artificial_stress > 0.0;
+    auto tension_over_density2 = [this, tension_field] {
+      return tension_field ? std::span<double>(derivatives_.tension_over_density2) : std::span<double>();
+    };
     const NodeId pressure = graph_.add("equation_of_state", [=, this] {
       for_blocks(n, [&](IndexRange r) {
-        equation_of_state(r, eos, particles_.density, particles_.pressure, derivatives_.pressure_over_density2);
+        equation_of_state(r, eos, split_tension, particles_.density, particles_.pressure,
+                          derivatives_.pressure_over_density2, tension_over_density2());
       });
       check_finite("equation_of_state", "pressure", particles_.pressure, 1);
     }, {density_ready});
+
+    std::optional<NodeId> diffusion;
+    if (model_.density_diffusion > 0.0) {
+      const DensityDiffusion delta{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity,
+                                   model_.eta2()};
+      diffusion = graph_.add("density_diffusion", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          density_diffusion<D>(r, list_, W, delta, particles_.kind, particles_.position, particles_.mass,
+                               particles_.density, derivatives_.diffusion_rate);
+        });
+        check_finite("density_diffusion", "density rate", derivatives_.diffusion_rate, 1);
+      }, {density_ready});
+      if (!kdk) {  // Verlet integrates the rate: add the diffusion to it
+        readers.push_back(graph_.add("add_density_diffusion", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            apply_density_diffusion(r, 1.0, particles_.kind, derivatives_.diffusion_rate, derivatives_.density_rate);
+          });
+        }, {*diffusion, readers.back()}));
+      }
+    }
 
     std::optional<NodeId> tension;
     if (model_.needs_tension_density()) {
@@ -197,11 +233,13 @@ void Simulation<D>::build_graph() {
     }
 
     const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
+    const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
     std::vector<NodeId> forces;
     forces.push_back(graph_.add("fluid_forces", [=, this] {
       for_blocks(n, [&](IndexRange r) {
-        fluid_forces<D>(r, list_, W, viscosity, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
-                        derivatives_.pressure_over_density2, derivatives_.fluid_acceleration);
+        fluid_forces<D>(r, list_, W, viscosity, stress, particles_.kind, particles_.position, particles_.velocity,
+                        particles_.mass, particles_.density, derivatives_.pressure_over_density2,
+                        derivatives_.tension_over_density2, derivatives_.fluid_acceleration);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
     }, {pressure}));
@@ -215,10 +253,11 @@ void Simulation<D>::build_graph() {
     if (model_.wall) {
       forces.push_back(graph_.add("wall_forces", [=, this] {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
-                                    model_.artificial_viscosity, model_.c0, model_.h};
+                                    model_.artificial_viscosity, model_.c0, model_.h, tangential};
         for_blocks(n, [&](IndexRange r) {
           wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
-                         derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate);
+                         derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate,
+                         drag_normal());
         });
         check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
         check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);
@@ -239,21 +278,25 @@ void Simulation<D>::build_graph() {
     }
     if (model_.cohesion) {
       const double k = model_.cohesion_k;
+      auto routed = [this, routed_tension] {
+        return routed_tension ? std::span<const double>(derivatives_.tension_over_density2) : std::span<const double>();
+      };
       if (model_.cohesion_form == CohesionForm::General) {
         forces.push_back(graph_.add("cohesion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             cohesion_from_tension_density<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass,
-                                             particles_.tension_density, derivatives_.cohesion_acceleration);
+                                             particles_.tension_density, routed(), derivatives_.cohesion_acceleration);
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, {*tension}));
+        }, routed_tension ? std::vector<NodeId>{*tension, pressure} : std::vector<NodeId>{*tension}));
       } else {
         forces.push_back(graph_.add("cohesion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
-            cohesion<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass, derivatives_.cohesion_acceleration);
+            cohesion<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass, routed(),
+                        derivatives_.cohesion_acceleration);
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, {neighbours}));
+        }, {routed_tension ? pressure : neighbours}));
       }
       contributions.push_back(derivatives_.cohesion_acceleration);
     }
@@ -286,11 +329,22 @@ void Simulation<D>::build_graph() {
             steps_ + 1, time_, last_step_.dt, model_.dt_floor, to_string(last_step_.limit)));
     };
 
+    if (kdk && diffusion) {  // after the step's last density reader, with the step's Δt
+      std::vector<NodeId> after = readers;
+      after.push_back(*diffusion);
+      readers.push_back(graph_.add("apply_density_diffusion", [=, this] {
+        const double dt = last_step_.dt;
+        for_blocks(n, [&](IndexRange r) {
+          apply_density_diffusion(r, dt, particles_.kind, derivatives_.diffusion_rate, particles_.density);
+        });
+        check_finite("apply_density_diffusion", "density", particles_.density, 1);
+      }, after));
+    }
     if (kdk) {
       const NodeId close = graph_.add("kdk_close", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           kdk_close<D>(r, last_step_.dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
-                       particles_.velocity);
+                       drag_normal(), particles_.velocity);
         });
         check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
       }, readers);
@@ -302,7 +356,7 @@ void Simulation<D>::build_graph() {
         const double dt = last_step_.dt;
         for_blocks(n, [&](IndexRange r) {
           verlet_update<D>(r, dt, corrector, wall_floor, particles_.kind, derivatives_.acceleration, derivatives_.density_rate,
-                           derivatives_.drag_rate, particles_.position, particles_.velocity, particles_.velocity_previous, particles_.density,
+                           derivatives_.drag_rate, drag_normal(), particles_.position, particles_.velocity, particles_.velocity_previous, particles_.density,
                            particles_.density_previous);
         });
         time_ += dt;

@@ -21,6 +21,9 @@ struct Derivatives {
   std::vector<double> density_rate;         // dρ/dt (eq. 1), kg/(m³ s)
   std::vector<double> drag_rate;            // λ of the implicit wall drag, 1/s
   std::vector<double> pressure_over_density2;  // p/ρ² per particle (m⁵/(kg s²)), for eq. 2
+  std::vector<double> tension_over_density2;   // min(p, 0)/ρ², where the model routes or corrects tension
+  std::vector<double> diffusion_rate;          // δ-SPH dρ/dt, kg/(m³ s), where the model diffuses density
+  std::vector<Vec<D>> drag_normal;          // the wall's unit normal, where the drag is tangential only
   std::vector<Vec<D>> fluid_acceleration;   // pressure + viscosity between fluid particles (+ g)
   std::vector<Vec<D>> wall_acceleration;    // wall pressure (+ explicit wall drag)
   std::vector<Vec<D>> cohesion_acceleration;
@@ -29,8 +32,9 @@ struct Derivatives {
   void resize(std::size_t n);
   template <class F>
   void for_each_array(F&& f) {
-    f(density_rate), f(drag_rate), f(pressure_over_density2), f(fluid_acceleration), f(wall_acceleration),
-        f(cohesion_acceleration), f(adhesion_acceleration), f(acceleration);
+    f(density_rate), f(drag_rate), f(pressure_over_density2), f(tension_over_density2), f(diffusion_rate),
+        f(drag_normal), f(fluid_acceleration), f(wall_acceleration), f(cohesion_acceleration), f(adhesion_acceleration),
+        f(acceleration);
   }
 };
 

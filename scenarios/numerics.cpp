@@ -11,6 +11,9 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("tension_h_factor", "1.8");
   p.define("cohesion_form", "cancelled");
   p.define("tension_diagnostics", "false");
+  p.define("tait_tension", "pressure-kernel");
+  p.define("delta_sph", "0");
+  p.define("artificial_stress", "0");
   p.define("cfl", "0.2");
   p.define("integrator", "kdk");
   p.define("dt", "0");
@@ -44,6 +47,11 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.tension_h = res.tension_h;
   m.cohesion_form = p.choice("cohesion_form") == "general" ? CohesionForm::General : CohesionForm::Cancelled;
   m.tension_diagnostics = p.flag("tension_diagnostics");
+  const std::string tension = p.choice("tait_tension");
+  m.tait_tension = tension == "clip" ? TaitTension::Clipped
+                   : tension == "tension-kernel" ? TaitTension::TensionKernel : TaitTension::PressureKernel;
+  m.density_diffusion = p.real("delta_sph");
+  m.artificial_stress = p.real("artificial_stress");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
   m.fixed_dt = p.real("dt");

@@ -126,7 +126,7 @@ void print_stage_table(const nlohmann::json& stages, double wall_time) {
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted.store(true); }
 
-constexpr const char* checkpoint_magic = "sphdrop-checkpoint-1";
+constexpr const char* checkpoint_magic = "sphdrop-checkpoint-2";
 
 // The loop's own state, carried by checkpoints with the simulation's and the probes'.
 struct LoopState {

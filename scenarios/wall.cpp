@@ -12,6 +12,7 @@ void declare_wall(ParamSet& p) {
   p.define("gravity", "9.81");
   p.define("nu_wall", "1e-2");
   p.define("wall_drag", "implicit");
+  p.define("wall_friction", "full");
   p.define("wall_layers", "auto");
   p.define("adhesion", "0");
 }
@@ -21,6 +22,7 @@ void apply_wall(const ParamSet& p, engine::Model& m) {
   m.gravity = p.real("gravity");
   m.wall_viscosity = p.real("nu_wall");
   m.wall_drag = p.choice("wall_drag") == "explicit" ? engine::WallDrag::Explicit : engine::WallDrag::Implicit;
+  m.tangential_wall_friction = p.choice("wall_friction") == "tangential";
   Adhesion{p.real("adhesion")}.apply(m);
 }
 

@@ -4,11 +4,34 @@
 
 namespace sph::engine {
 
+namespace {
+// a_i = −Σ_j m_j (s_i + s_j) ∇_i W̃_ij for per-particle stresses s = p̃/ρ̃² (+ min(p, 0)/ρ²).
+template <int D, class Stress>
+void stress_through_tension_kernel(IndexRange range, const NeighbourList& list,
+                                   const kernels::CubicSpline<D>& W_tension, std::span<const Kind> kind,
+                                   std::span<const Vec<D>> position, std::span<const double> mass,
+                                   Stress&& stress, std::span<Vec<D>> acceleration) {
+  gather_pairs<Vec<D>, D>(
+      range, list, Segment::FluidWide, W_tension.support(), position,
+      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
+        a += pressure_term(mass[j], stress(i), stress(j), gradient_factor(W_tension, r2)) * xij;
+      },
+      [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+}
+}  // namespace
+
 template <int D>
 void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
               double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
-              std::span<const double> mass, std::span<Vec<D>> acceleration) {
-  attraction<D>(range, list, Segment::FluidWide, W_tension, k, kind, position, mass, acceleration);
+              std::span<const double> mass, std::span<const double> tension_over_density2,
+              std::span<Vec<D>> acceleration) {
+  if (tension_over_density2.empty()) {
+    attraction<D>(range, list, Segment::FluidWide, W_tension, k, kind, position, mass, acceleration);
+    return;
+  }
+  stress_through_tension_kernel<D>(range, list, W_tension, kind, position, mass,
+                                   [&](std::size_t n) { return -k + tension_over_density2[n]; }, acceleration);
 }
 
 template <int D>
@@ -17,28 +40,23 @@ void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
                                    std::span<const Kind> kind, std::span<const Vec<D>> position,
                                    std::span<const double> mass,
                                    std::span<const double> tension_density,
+                                   std::span<const double> tension_over_density2,
                                    std::span<Vec<D>> acceleration) {
-  auto p_over_rho2 = [&](std::size_t n) {  // p̃/ρ̃² with p̃ = −k ρ̃² (eq. 5)
+  auto stress = [&](std::size_t n) {  // p̃/ρ̃² with p̃ = −k ρ̃² (eq. 5)
     const double rho = tension_density[n];
-    return (-k * rho * rho) / (rho * rho);
+    return (-k * rho * rho) / (rho * rho) + (tension_over_density2.empty() ? 0.0 : tension_over_density2[n]);
   };
-  gather_pairs<Vec<D>, D>(
-      range, list, Segment::FluidWide, W_tension.support(), position,
-      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        a += -mass[j] * (p_over_rho2(i) + p_over_rho2(j)) * gradient_factor(W_tension, r2) * xij;
-      },
-      [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+  stress_through_tension_kernel<D>(range, list, W_tension, kind, position, mass, stress, acceleration);
 }
 
 #define SPH_INSTANTIATE(D)                                                                       \
   template void cohesion<D>(IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&,    \
                             double, std::span<const Kind>, std::span<const Vec<D>>,             \
-                            std::span<const double>, std::span<Vec<D>>);                        \
+                            std::span<const double>, std::span<const double>, std::span<Vec<D>>); \
   template void cohesion_from_tension_density<D>(                                                \
       IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, double,                  \
       std::span<const Kind>, std::span<const Vec<D>>, std::span<const double>,                   \
-      std::span<const double>, std::span<Vec<D>>);
+      std::span<const double>, std::span<const double>, std::span<Vec<D>>);
 SPH_INSTANTIATE(2)
 SPH_INSTANTIATE(3)
 

@@ -4,6 +4,9 @@
 //   cancelled form:  a_i = 2k Σ_j m_j ∇_i W̃_ij           (p̃/ρ̃² = −k, MODEL.md fact 1)
 //   general form:    a_i = −Σ_j m_j (p̃_i/ρ̃_i² + p̃_j/ρ̃_j²) ∇_i W̃_ij, needs ρ̃ first.
 // Both give the same force for the quadratic law; the general one is the template for any other.
+// A non-empty `tension_over_density2` (min(p, 0)/ρ² of the Tait equation, TaitTension::
+// TensionKernel) adds the liquid's own tension to p̃/ρ̃²: it then acts through W̃, whose
+// W̃'' < 0 for r < 1.2 h holds close pairs apart, instead of through the pressure kernel.
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -14,7 +17,8 @@ namespace sph::engine {
 template <int D>
 void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
               double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
-              std::span<const double> mass, std::span<Vec<D>> acceleration);
+              std::span<const double> mass, std::span<const double> tension_over_density2,
+              std::span<Vec<D>> acceleration);
 
 template <int D>
 void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
@@ -22,6 +26,7 @@ void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
                                    std::span<const Kind> kind, std::span<const Vec<D>> position,
                                    std::span<const double> mass,
                                    std::span<const double> tension_density,
+                                   std::span<const double> tension_over_density2,
                                    std::span<Vec<D>> acceleration);
 
 }  // namespace sph::engine

@@ -1,5 +1,6 @@
 #include "equation_of_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph::engine {
@@ -23,11 +24,15 @@ double Tait::internal_energy(double rho) const {
   return b / rho0 * ((std::pow(ratio, gamma - 1.0) - 1.0) / (gamma - 1.0) + (1.0 / ratio - 1.0));
 }
 
-void equation_of_state(IndexRange range, const Tait& eos, std::span<const double> density,
-                       std::span<double> pressure, std::span<double> pressure_over_density2) {
+void equation_of_state(IndexRange range, const Tait& eos, bool split_tension, std::span<const double> density,
+                       std::span<double> pressure, std::span<double> pressure_over_density2,
+                       std::span<double> tension_over_density2) {
   for (std::size_t i = range.begin; i < range.end; ++i) {
-    pressure[i] = eos.pressure(density[i]);
-    pressure_over_density2[i] = pressure[i] / (density[i] * density[i]);
+    const double p = eos.pressure(density[i]);
+    const double rho2 = density[i] * density[i];
+    pressure[i] = p;
+    pressure_over_density2[i] = (split_tension ? std::max(p, 0.0) : p) / rho2;
+    if (!tension_over_density2.empty()) tension_over_density2[i] = std::min(p, 0.0) / rho2;
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Stage: fluid–fluid momentum exchange, pressure (eq. 2) and Morris viscosity with ν (eq. 3) or,
-// where α > 0, Monaghan's artificial viscosity instead, on the pressure kernel. Writes the
-// acceleration of fluid particles; wall particles get zero.
+// where α > 0, Monaghan's artificial viscosity instead, on the pressure kernel, and optionally
+// Monaghan's artificial stress. Writes the acceleration of fluid particles; wall particles get zero.
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -15,11 +15,20 @@ struct ViscosityModel {
   double c0 = 0, h = 0;
 };
 
+// Monaghan's (2000) artificial stress: to p_i/ρ_i² + p_j/ρ_j² it adds (R_i + R_j) f_ij⁴, with
+// R = ε |p|/ρ² where p < 0 (0 elsewhere) and f_ij = W(r_ij)/W(Δp), Δp = dx: a short-range
+// repulsion that holds particles apart where the liquid is in tension.
+struct ArtificialStress {
+  double epsilon = 0;        // ε, 0 = none
+  double reference_W = 1;    // W(Δp)
+};
+
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
-                  const ViscosityModel& viscosity, std::span<const Kind> kind,
+                  const ViscosityModel& viscosity, const ArtificialStress& stress, std::span<const Kind> kind,
                   std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density,
-                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration);
+                  std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
+                  std::span<Vec<D>> acceleration);
 
 }  // namespace sph::engine

@@ -5,7 +5,9 @@
 //
 // The wall drag −λv enters every velocity update through the exact solution of
 // dv/dt = a − λv over a time τ:  v ← v e^{−λτ} + a τ φ1(λτ),  φ1(z) = (1 − e^{−z})/z.
-// With λ = 0 (explicit drag, or no wall) this is the plain update.
+// With λ = 0 (explicit drag, or no wall) this is the plain update. A non-empty `drag_normal`
+// (the wall's unit normal per fluid particle, WallFriction::tangential) confines the drag to the
+// velocity's tangential components.
 #include <span>
 
 #include "engine/particles.hpp"
@@ -19,7 +21,7 @@ template <int D>
 void verlet_update(IndexRange range, double dt, bool corrector, double wall_density_floor,
                    std::span<const Kind> kind, std::span<const Vec<D>> acceleration,
                    std::span<const double> density_rate, std::span<const double> drag_rate,
-                   std::span<Vec<D>> position, std::span<Vec<D>> velocity,
+                   std::span<const Vec<D>> drag_normal, std::span<Vec<D>> position, std::span<Vec<D>> velocity,
                    std::span<Vec<D>> velocity_previous, std::span<double> density,
                    std::span<double> density_previous);
 
@@ -32,12 +34,12 @@ void verlet_update(IndexRange range, double dt, bool corrector, double wall_dens
 template <int D>
 void kdk_open(IndexRange range, double dt, std::span<const Kind> kind,
               std::span<const Vec<D>> acceleration, std::span<const double> drag_rate,
-              std::span<Vec<D>> position, std::span<Vec<D>> velocity);
+              std::span<const Vec<D>> drag_normal, std::span<Vec<D>> position, std::span<Vec<D>> velocity);
 
 template <int D>
 void kdk_close(IndexRange range, double dt, std::span<const Kind> kind,
                std::span<const Vec<D>> acceleration, std::span<const double> drag_rate,
-               std::span<Vec<D>> velocity);
+               std::span<const Vec<D>> drag_normal, std::span<Vec<D>> velocity);
 
 // Sums the force stages' separate outputs (they run concurrently, so each has its own array).
 template <int D>

@@ -13,6 +13,7 @@ template <int D>
 struct WallSum {
   Vec<D> pressure_acceleration = Vec<D>::Zero();
   double drag_rate = 0.0;  // λ_i, 1/s
+  Vec<D> into_wall = Vec<D>::Zero();  // Σ_wall V_j ∇_i W_ij, towards the wall
 };
 }  // namespace
 
@@ -22,7 +23,7 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                  std::span<const double> mass, std::span<const double> density,
                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
-                 std::span<double> drag_rate) {
+                 std::span<double> drag_rate, std::span<Vec<D>> drag_normal) {
   auto push_only = [&](std::size_t k) { return std::max(pressure_over_density2[k], 0.0); };
   gather_pairs<WallSum<D>, D>(
       range, list, Segment::WallNear, W.support(), position,
@@ -36,10 +37,18 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                                                friction.eta2, F) * xij;
         s.drag_rate -= morris_viscosity_term(mass[j], friction.nu_wall, F, r2, density[i],
                                              density[j], friction.eta2);
+        if (friction.tangential) s.into_wall += (mass[j] / density[j] * F) * xij;
       },
       [&](std::size_t i, const WallSum<D>& s) {
+        Vec<D> dragged = velocity[i];
+        if (friction.tangential) {
+          const double norm = s.into_wall.norm();
+          const Vec<D> n = norm > 0 ? Vec<D>(-s.into_wall / norm) : Vec<D>(Vec<D>::Zero());
+          drag_normal[i] = n;
+          dragged -= dragged.dot(n) * n;
+        }
         if (friction.drag == WallDrag::Explicit) {
-          acceleration[i] = s.pressure_acceleration - s.drag_rate * velocity[i];
+          acceleration[i] = s.pressure_acceleration - s.drag_rate * dragged;
           drag_rate[i] = 0.0;
         } else {
           acceleration[i] = s.pressure_acceleration;
@@ -53,7 +62,8 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                   const WallFriction&, std::span<const Kind>,                   \
                                   std::span<const Vec<D>>, std::span<const Vec<D>>,             \
                                   std::span<const double>, std::span<const double>,             \
-                                  std::span<const double>, std::span<Vec<D>>, std::span<double>);
+                                  std::span<const double>, std::span<Vec<D>>, std::span<double>, \
+                                  std::span<Vec<D>>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

@@ -8,6 +8,10 @@
 //    (MODEL.md fact 5). Explicit: added to the acceleration (λ_i output is 0). Implicit: λ_i is
 //    output and the integrator applies v ← v e^{−λΔt} exactly, stable at any Δt.
 //  - With α > 0, Monaghan's artificial viscosity against the wall particles (at rest), explicit.
+//  - `tangential`: the drag acts on the velocity's components along the wall only, as a no-slip
+//    wall's shear does; the wall's unit normal n_i = −Σ_wall V_j ∇_i W_ij / |…| is written to
+//    `drag_normal` for the integrator. Otherwise ν' also damps the motion towards and away from
+//    the wall, which a Newtonian liquid's shear stress does not.
 #include <span>
 
 #include "engine/model.hpp"
@@ -20,6 +24,7 @@ struct WallFriction {
   double eta2;     // m²
   WallDrag drag;
   double alpha = 0, c0 = 0, h = 0;  // artificial viscosity against the wall too, where α > 0
+  bool tangential = false;
 };
 
 template <int D, class Kernel>
@@ -28,6 +33,6 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                  std::span<const double> mass, std::span<const double> density,
                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
-                 std::span<double> drag_rate);
+                 std::span<double> drag_rate, std::span<Vec<D>> drag_normal);
 
 }  // namespace sph::engine

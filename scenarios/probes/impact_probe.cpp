@@ -79,8 +79,8 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
   rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1],
                    e.kinetic, engine::velocity_noise(sim),
-                   e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.gravity,
-                   initial_total_ - e.total()});
+                   e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.wall_internal,
+                   e.gravity, initial_total_ - e.total(), engine::clumped_fraction(sim), engine::tension_fraction(sim)});
 
   if (contact > 0) {
     if (!contact_start_) contact_start_ = t;
@@ -132,11 +132,12 @@ template <int D>
 void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& summary) const {
   const double t0 = contact_start_.value_or(0.0);
   engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m",
-                              "com_vz_m_per_s", "kinetic_J", "noise_J", "surface_J", "internal_J", "gravity_J",
-                              "dissipated_J"});
+                              "com_vz_m_per_s", "kinetic_J", "noise_J", "surface_J", "internal_J", "wall_internal_J",
+                              "gravity_J", "dissipated_J", "clumped_fraction", "tension_fraction"});
   for (const auto& r : rows_)
     table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height,
-                   r.com_vertical_velocity, r.kinetic, r.noise, r.surface, r.internal, r.gravity, r.dissipated});
+                   r.com_vertical_velocity, r.kinetic, r.noise, r.surface, r.internal, r.wall_internal, r.gravity,
+                   r.dissipated, r.clumped, r.tension});
   table.write(out / "phi.csv");
 
   std::filesystem::create_directories(out / "snapshots");
@@ -174,16 +175,31 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
         {"phi_max_with_paper_nu_wall", calibration_->phi_max_with_paper_nu},
         {"note", "sphdrop's wall needs a larger nu' than the paper's to match the experiment's phi_max; "
                  "these are the values measured when it was calibrated (scenarios/wall_viscosity_calibration.csv)"}};
+  const auto row_at = [&](double t) -> const Row& {
+    return *std::find_if(rows_.begin(), rows_.end(), [&](const Row& r) { return r.t >= t; });
+  };
   if (liftoff_ && !rows_.empty()) {
     const Row& last = rows_.back();
+    const double v_contact = -row_at(*contact_start_).com_vertical_velocity;
+    const double v_liftoff = row_at(*liftoff_).com_vertical_velocity;
     impact["rebound"] = {{"final_com_height_m", last.com_height},
                          {"final_com_vertical_velocity_m_per_s", last.com_vertical_velocity},
-                         {"restitution", last.com_vertical_velocity / config_.v0}};
+                         {"com_speed_at_contact_m_per_s", v_contact},
+                         {"com_vertical_velocity_at_liftoff_m_per_s", v_liftoff},
+                         {"restitution", v_liftoff / v_contact}};
   }
   if (!rows_.empty()) {
     const Row& first = rows_.front();
-    impact["energy_J"] = {{"initial_kinetic", first.kinetic}, {"final_kinetic", rows_.back().kinetic},
-                          {"final_surface", rows_.back().surface}, {"final_dissipated", rows_.back().dissipated}};
+    const Row& last = rows_.back();
+    double peak_clumped = 0.0, peak_noise = 0.0;
+    for (const Row& r : rows_) peak_clumped = std::max(peak_clumped, r.clumped), peak_noise = std::max(peak_noise, r.noise);
+    const double contact_kinetic = contact_start_ ? row_at(*contact_start_).kinetic : first.kinetic;
+    impact["energy_J"] = {{"initial_kinetic", first.kinetic}, {"kinetic_at_contact", contact_kinetic},
+                          {"final_kinetic", last.kinetic}, {"final_surface", last.surface},
+                          {"final_internal", last.internal}, {"final_wall_internal", last.wall_internal},
+                          {"final_dissipated", last.dissipated}, {"peak_noise", peak_noise}};
+    impact["peak_noise_over_contact_kinetic"] = contact_kinetic > 0 ? peak_noise / contact_kinetic : 0.0;
+    impact["peak_clumped_fraction"] = peak_clumped;
   }
   summary["impact"] = impact;
 }

@@ -20,8 +20,12 @@
 //  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
 //    the rebound: centre-of-mass height and vertical speed after lift-off.
 //  - energy budget: kinetic, surface (change of the cohesion pair potential, plus σ A0 of the
-//    initial sphere/disc), internal, gravity, and dissipated (what the total has lost); and the
-//    part of the kinetic energy that is particle-scale noise (engine::velocity_noise).
+//    initial sphere/disc), internal (the fluid's compression), the wall's compression, gravity,
+//    and dissipated (what the total has lost); and the part of the kinetic energy that is
+//    particle-scale noise (engine::velocity_noise).
+//  - the fluid's health: the fraction paired closer than dx/2 and the fraction in tension (p < 0).
+//  - restitution: the centre of mass's vertical speed at lift-off (the last contact sample; after
+//    it only gravity acts) over its speed at the first contact sample.
 // Writes phi.csv and, at the paper's instants (0, 2, 4.5, 9.5, 14.8 ms after contact), the
 // fluid particles' positions in snapshots/ for plots.
 #include <optional>
@@ -58,7 +62,8 @@ class ImpactProbe final : public Probe<D> {
     double phi, phi_extent, phi_spread;
     std::size_t contact;
     double com_height, com_vertical_velocity;
-    double kinetic, noise, surface, internal, gravity, dissipated;
+    double kinetic, noise, surface, internal, wall_internal, gravity, dissipated;
+    double clumped, tension;  // fractions of the fluid: paired closer than dx/2; with p < 0
   };
   const std::vector<Row>& rows() const { return rows_; }
   std::optional<double> contact_start() const { return contact_start_; }
