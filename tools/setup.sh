@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libspdlog-dev doctest-dev
           libcli11-dev nlohmann-json3-dev libtomlplusplus-dev python3-matplotlib python3-numpy
-          python3-vtk9)
+          python3-vtk9 parallel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

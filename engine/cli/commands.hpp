@@ -23,6 +23,8 @@ struct CommonOptions {
   bool force = false;
   double checkpoint_every = 0.0;
   std::string resume;
+  std::string plan;            // --plan DIR of the multi-run commands
+  bool threads_given = false;  // --threads was on the command line
 };
 
 // Runs a command, mapping errors to exit codes: BadInput → 2 (one line on stderr), anything

@@ -9,12 +9,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "perf/studies/adhesion.hpp"
-#include "perf/studies/calibrate_tension.hpp"
-#include "perf/studies/convergence.hpp"
-#include "perf/studies/stability.hpp"
-#include "perf/studies/table1.hpp"
-#include "perf/studies/wall_viscosity.hpp"
+#include "study_commands.hpp"
 #include "sphdrop_version.hpp"
 
 using namespace sph;
@@ -30,7 +25,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sphdrop ") + sph::version);
   app.add_option("--log-level", common.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  app.add_option("--threads", common.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  // The last --threads wins: a Slurm array task appends its CPU count to a planned job line.
+  app.add_option("--threads", common.threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 1024))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   auto add_scene_options = [&](CLI::App* sub) {
     sub->add_option("--dim", common.dim, "2 or 3 (default: the scene's)")->check(CLI::IsMember({2, 3}));
@@ -39,6 +37,10 @@ int main(int argc, char** argv) {
     sub->add_option("--out", common.out, "output folder (default out/SCENE)");
     sub->add_flag("--quiet", common.quiet, "no progress and no stage table");
     sub->add_flag("--force", common.force, "overwrite an existing output folder");
+  };
+  auto add_plan_option = [&](CLI::App* sub) {
+    sub->add_option("--plan", common.plan,
+                    "write the independent units to DIR (jobs.txt, slurm-array.sh) instead of running them");
   };
 
   auto* scenes = app.add_subcommand("scenes", "list the named scenes");
@@ -61,17 +63,20 @@ int main(int argc, char** argv) {
   tension->add_option("--sigma", sigma, "target surface tension (N/m)")->required();
   tension->add_flag("--write", write_table, "store the result in scenarios/tension_calibration.csv");
   add_scene_options(tension);
+  add_plan_option(tension);
 
   auto* wall_viscosity = calibrate->add_subcommand("wall-viscosity", "find the wall viscosity that gives phi_max = X");
   double target_phi = 0.0;
   wall_viscosity->add_option("--target-phi", target_phi, "target maximum spreading ratio")->required();
   wall_viscosity->add_flag("--write", write_table, "store the result in scenarios/wall_viscosity_calibration.csv");
   add_scene_options(wall_viscosity);
+  add_plan_option(wall_viscosity);
 
   auto* sweep = app.add_subcommand("sweep", "a parameter sweep");
   sweep->require_subcommand(1);
   auto* table1 = sweep->add_subcommand("table1", "the paper's Table 1: five impacts, one a Weber number");
   add_scene_options(table1);
+  add_plan_option(table1);
 
   auto* study = app.add_subcommand("study", "a multi-run study");
   std::string study_name;
@@ -79,6 +84,19 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"wall-viscosity", "convergence", "stability", "adhesion"}));
   add_scene_options(study);
+  add_plan_option(study);
+
+  auto* collect = app.add_subcommand("collect", "the tables and plots of a --plan folder whose units have run");
+  std::string plan_folder;
+  collect->add_option("folder", plan_folder, "a folder written by --plan DIR")->required();
+  // One unit of a plan: the lines of DIR/jobs.txt call it (the unit's parameters are in
+  // DIR/plan.json, written once by --plan, so the line stays short and the planned unit runs the
+  // very function the direct command runs). Hidden: it is not for typing.
+  auto* unit = app.add_subcommand("unit", "")->group("");
+  std::string unit_name;
+  unit->add_option("folder", plan_folder, "a folder written by --plan DIR")->required();
+  unit->add_option("name", unit_name, "the unit's name in DIR/plan.json")->required();
+  unit->add_flag("--quiet", common.quiet, "no progress");
 
   auto* plot = app.add_subcommand("plot", "turn an output folder into PNGs (perf/plots/plot_run.py)");
   std::string plot_folder;
@@ -93,6 +111,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   spdlog::set_level(spdlog::level::from_str(common.log_level));
+  common.threads_given = common.threads > 0;
   const int threads = common.threads > 0 ? common.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   common.threads = threads;
@@ -103,25 +122,23 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(run)) return cli::guarded([&] { return cli::run_command(common); });
   if (wall_viscosity->parsed())
     return cli::guarded([&] {
-      return studies::calibrate_wall_viscosity(cli::study_options(common, "calibrate-wall-viscosity", "impact"), target_phi,
-                                           write_table);
+      return cli::study_command(common, "calibrate-wall-viscosity", "calibrate-wall-viscosity",
+                                {{"target_phi", target_phi}, {"write", write_table}});
     });
-  if (table1->parsed())
-    return cli::guarded([&] { return studies::sweep_table1(cli::study_options(common, "table1", "impact")); });
-  if (study->parsed())
-    return cli::guarded([&] {
-      const auto options = cli::study_options(common, study_name, "impact");
-      if (study_name == "convergence")
-        return studies::study_convergence(options, common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3});
-      if (study_name == "stability") return studies::study_stability(options);
-      if (study_name == "adhesion") return studies::study_adhesion(options);
-      return studies::study_wall_viscosity(options);
-    });
-  if (plot->parsed()) return cli::guarded([&] { return cli::plot_command(plot_folder); });
   if (tension->parsed())
     return cli::guarded([&] {
-      return studies::calibrate_tension(cli::study_options(common, "calibrate-tension", "oscillation"), sigma, write_table);
+      return cli::study_command(common, "calibrate-tension", "calibrate-tension", {{"sigma", sigma}, {"write", write_table}});
     });
+  if (table1->parsed()) return cli::guarded([&] { return cli::study_command(common, "table1", "table1", nlohmann::json::object()); });
+  if (study->parsed())
+    return cli::guarded([&] {
+      nlohmann::json arguments = nlohmann::json::object();
+      if (study_name == "convergence") arguments["dims"] = common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3};
+      return cli::study_command(common, study_name, study_name, arguments);
+    });
+  if (collect->parsed()) return cli::guarded([&] { return cli::collect_command(plan_folder); });
+  if (unit->parsed()) return cli::guarded([&] { return cli::unit_command(common, plan_folder, unit_name); });
+  if (plot->parsed()) return cli::guarded([&] { return cli::plot_command(plot_folder); });
   std::cout << app.help();
   return 0;
 }

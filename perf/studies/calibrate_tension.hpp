@@ -5,10 +5,11 @@
 // k ← k · S / σ_effective(k) until the period is within 0.5% of Rayleigh's (σ ∝ k to first
 // order, so one or two corrections suffice). With `write`, stores k/k_continuum in
 // scenarios/tension_calibration.csv, which every scene given σ uses after a rebuild.
-#include "study_runner.hpp"
+#include "study.hpp"
 
 namespace sph::studies {
 
-int calibrate_tension(const StudyOptions& options, double sigma, bool write_table);
+// One unit, the calibration. arguments: "sigma" (N/m), "write" (store the result).
+const Study& tension_calibration();
 
 }  // namespace sph::studies

@@ -41,30 +41,42 @@ struct Row {
   double particles, steps;
   double error_vs_finest = 0, l2_vs_finest = 0;
 };
-}  // namespace
 
-int study_convergence(const StudyOptions& options, const std::vector<int>& dims) {
-  check_study(options, "impact");
-  const std::vector<std::string> kernel_names{"quintic-mod", "cubic", "wendland-c2"};
-  std::vector<Row> rows;
-  for (int dim : dims) {
-    const std::vector<double> spacings = dim == 2 ? std::vector<double>{0.16e-3, 0.08e-3, 0.04e-3, 0.02e-3}
-                                                  : std::vector<double>{0.16e-3, 0.12e-3, 0.08e-3};
-    StudyOptions o = options;
-    o.dim = dim;
-    for (const auto& kernel : kernel_names) {
-      for (double dx : spacings) {
-        const Overrides overrides{{"kernel", kernel}, {"dx", format_number(dx)}, {"nu_wall", "0.01"},
-                                  {"run_until", "phi_max"}, {"frame_every", "0"}};
-        Row r{dim, kernel, dx, run_impact(o, fmt::format("{}d_{}_dx{:g}mm", dim, kernel, dx * 1e3), overrides), 0, 0};
-        std::ifstream in(o.out / r.run.name / "summary.json");
-        const auto summary = nlohmann::json::parse(in);
-        r.particles = summary["particles"].get<double>();
-        r.steps = summary["steps"].get<double>();
-        rows.push_back(std::move(r));
-      }
+const std::vector<std::string> kernel_names{"quintic-mod", "cubic", "wendland-c2"};
+
+std::vector<int> dims_of(const StudyOptions& options) { return options.arguments.at("dims").get<std::vector<int>>(); }
+
+// One unit a run; a failed run enters the table with what it reached, as it always has.
+class Convergence final : public Study {
+ public:
+  std::string name() const override { return "convergence"; }
+  bool failed(const nlohmann::json&) const override { return false; }
+
+  std::vector<Unit> units(const StudyOptions& options) const override {
+    std::vector<Unit> units;
+    for (int dim : dims_of(options)) {
+      const std::vector<double> spacings = dim == 2 ? std::vector<double>{0.16e-3, 0.08e-3, 0.04e-3, 0.02e-3}
+                                                    : std::vector<double>{0.16e-3, 0.12e-3, 0.08e-3};
+      for (const auto& kernel : kernel_names)
+        for (double dx : spacings) {
+          const Overrides overrides{{"kernel", kernel}, {"dx", format_number(dx)}, {"nu_wall", "0.01"},
+                                    {"run_until", "phi_max"}, {"frame_every", "0"}};
+          units.push_back(run_unit_spec(fmt::format("{}d_{}_dx{:g}mm", dim, kernel, dx * 1e3), "impact", dim, overrides,
+                                        {{"kernel", kernel}, {"dx", dx}}));
+        }
     }
+    return units;
   }
+
+  int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override;
+};
+
+int Convergence::collect(const StudyOptions& options, const std::vector<UnitResult>& results) const {
+  const std::vector<int> dims = dims_of(options);
+  std::vector<Row> rows;
+  for (const auto& [unit, folder, summary] : results)
+    rows.push_back({unit.spec["dim"].get<int>(), unit.spec["kernel"].get<std::string>(), unit.spec["dx"].get<double>(),
+                    read_impact(folder, unit.name), summary["particles"].get<double>(), summary["steps"].get<double>()});
   // Errors against each (dimension, kernel)'s finest run.
   engine::io::CsvTable table({"dim", "kernel", "dx_mm", "particles", "steps", "wall_time_s", "phi_max",
                               "error_vs_experiment", "error_vs_finest", "l2_phi_vs_finest"});
@@ -126,6 +138,12 @@ int study_convergence(const StudyOptions& options, const std::vector<int>& dims)
   fmt::print("{}", table.text());
   make_plot("plot_convergence.py", {options.out.string()});
   return 0;
+}
+}  // namespace
+
+const Study& convergence_study() {
+  static const Convergence study;
+  return study;
 }
 
 }  // namespace sph::studies

@@ -5,11 +5,12 @@
 // experiment and against the kernel's finest run, the L2 distance of φ(t) from the finest run,
 // wall time, steps and particles; the observed order of convergence; and which kernel and
 // resolution reach a stated accuracy soonest. Writes convergence.csv and convergence.png.
-#include "study_runner.hpp"
+#include "study.hpp"
 
 namespace sph::studies {
 
-// `dims`: the dimensions to run (the study's own list of dx per dimension).
-int study_convergence(const StudyOptions& options, const std::vector<int>& dims);
+// One unit a run. arguments: "dims", the dimensions to run (the study's own list of dx per
+// dimension).
+const Study& convergence_study();
 
 }  // namespace sph::studies

@@ -29,19 +29,24 @@ void read_phi(const std::filesystem::path& path, ImpactOutcome& outcome) {
 }
 }  // namespace
 
-ImpactOutcome run_impact(const StudyOptions& options, const std::string& name, const Overrides& overrides) {
-  const CaseResult result = run_case(options, "impact", name, overrides);
+ImpactOutcome read_impact(const std::filesystem::path& folder, const std::string& name) {
+  std::ifstream in(folder / "summary.json");
+  const auto s = nlohmann::json::parse(in);
   ImpactOutcome o;
   o.name = name;
-  const auto& s = result.summary;
   o.nu_wall = s["params"]["nu_wall"].get<double>();
-  o.failed = result.exit_code != 0;
+  o.failed = s.contains("failure");
   o.failure = s.value("failure", "");
   o.phi_max = s.value("phi_max", 0.0);
   o.t_phi_max_ms = s["t_phi_max_ms"].is_number() ? s["t_phi_max_ms"].get<double>() : 0.0;
   if (s["contact_time_ms"].is_number()) o.contact_time_ms = s["contact_time_ms"].get<double>();
   o.wall_time_s = s.value("wall_time_s", 0.0);
-  read_phi(result.folder / "phi.csv", o);
+  read_phi(folder / "phi.csv", o);
+  return o;
+}
+
+ImpactOutcome run_impact(const StudyOptions& options, const std::string& name, const Overrides& overrides) {
+  const ImpactOutcome o = read_impact(run_case(options, "impact", name, overrides).folder, name);
   if (!options.quiet)
     spdlog::info("{}: nu_wall = {:.4g} m^2/s gives phi_max = {:.4f} at {:.2f} ms", name, o.nu_wall, o.phi_max,
                  o.t_phi_max_ms);
@@ -110,6 +115,26 @@ WallViscosityFit fit_wall_viscosity(const StudyOptions& options, double target, 
   fit.verdict = fmt::format("not converged in {} runs: closest nu_wall = {:.4g} m^2/s gives phi_max = {:.4f} (target {:.4f})",
                             fit.runs.size(), fit.nu_wall, fit.phi_max, target);
   return fit;
+}
+
+nlohmann::json outcomes_json(const std::vector<ImpactOutcome>& runs) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : runs)
+    list.push_back({{"run", r.name}, {"nu_wall", r.nu_wall}, {"phi_max", r.phi_max}, {"t_phi_max_ms", r.t_phi_max_ms},
+                    {"wall_time_s", r.wall_time_s}});
+  return list;
+}
+
+std::vector<ImpactOutcome> outcomes_of(const nlohmann::json& runs) {
+  std::vector<ImpactOutcome> list;
+  for (const auto& r : runs) {
+    ImpactOutcome o;
+    o.name = r["run"].get<std::string>();
+    o.nu_wall = r["nu_wall"].get<double>(), o.phi_max = r["phi_max"].get<double>();
+    o.t_phi_max_ms = r["t_phi_max_ms"].get<double>(), o.wall_time_s = r["wall_time_s"].get<double>();
+    list.push_back(std::move(o));
+  }
+  return list;
 }
 
 void write_runs(const std::vector<ImpactOutcome>& runs, const std::filesystem::path& path) {

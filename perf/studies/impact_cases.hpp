@@ -22,6 +22,8 @@ struct ImpactOutcome {
 };
 
 ImpactOutcome run_impact(const StudyOptions& options, const std::string& name, const Overrides& overrides);
+// The outcome of a finished impact run, from its folder (summary.json and phi.csv).
+ImpactOutcome read_impact(const std::filesystem::path& folder, const std::string& name);
 
 struct WallViscosityFit {
   double target = 0.0;
@@ -40,5 +42,8 @@ WallViscosityFit fit_wall_viscosity(const StudyOptions& options, double target, 
 
 // Writes the runs of a fit as a CSV: name, nu_wall, phi_max, t_phi_max_ms, wall_time_s.
 void write_runs(const std::vector<ImpactOutcome>& runs, const std::filesystem::path& path);
+// Those columns as JSON (a unit's summary carries them), and back.
+nlohmann::json outcomes_json(const std::vector<ImpactOutcome>& runs);
+std::vector<ImpactOutcome> outcomes_of(const nlohmann::json& runs);
 
 }  // namespace sph::studies

@@ -83,9 +83,8 @@ std::string energy_drift(const nlohmann::json& s) {
   return "-";
 }
 
-std::string outcome(const CaseResult& r) {
-  const auto& s = r.summary;
-  if (r.exit_code != 0) return "unstable: " + s.value("failure", std::string("exit code ") + std::to_string(r.exit_code));
+std::string outcome(const nlohmann::json& s) {
+  if (s.contains("failure")) return "unstable: " + s["failure"].get<std::string>();
   const auto& f = s["final_state"];
   if (f["clumped_fraction"].get<double>() > 0.01)
     return "unstable: particles clumped (over 1% have a neighbour closer than dx/2)";
@@ -94,40 +93,57 @@ std::string outcome(const CaseResult& r) {
     return "unstable: energy grew by more than the largest kinetic energy";
   return "stable";
 }
+
+// One unit a case; a run that fails numerically is an outcome the table states, not a failed unit.
+class Stability final : public Study {
+ public:
+  std::string name() const override { return "stability"; }
+  bool failed(const nlohmann::json&) const override { return false; }
+
+  std::vector<Unit> units(const StudyOptions&) const override {
+    std::vector<Unit> units;
+    for (const auto& c : cases())
+      units.push_back(run_unit_spec(fmt::format("case{:02d}", units.size()), c.scene, c.dim, c.overrides,
+                                    {{"case", c.name}, {"policy", c.policy}}));
+    return units;
+  }
+
+  int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override {
+    engine::io::CsvTable table({"case", "scene", "dim", "parameters", "time_step_policy", "steps", "limiting_criterion",
+                                "max_density_error", "energy_drift", "min_pair_distance_over_dx", "clumped_fraction",
+                                "phi_max", "outcome"});
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& [unit, folder, s] : results) {
+      const std::string name = unit.spec["case"].get<std::string>(), scene = unit.spec["scene"].get<std::string>();
+      const Overrides overrides = overrides_of(unit.spec);
+      std::map<std::string, std::string> last;  // a later override wins, as in the run
+      for (const auto& [k, v] : overrides) last[k] = v;
+      std::string parameters;
+      for (const auto& [k, v] : overrides)
+        if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
+      const auto& f = s["final_state"];
+      const std::string result = outcome(s);
+      table.add_text_row({"\"" + name + "\"", scene, std::to_string(unit.spec["dim"].get<int>()), "\"" + parameters + "\"",
+                          "\"" + unit.spec["policy"].get<std::string>() + "\"", std::to_string(s["steps"].get<long>()),
+                          most_frequent_limit(s["dt_limited_by"]), format_number(f["max_density_error"].get<double>()),
+                          energy_drift(s),
+                          f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
+                          format_number(f["clumped_fraction"].get<double>()),
+                          s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
+                          "\"" + result + "\""});
+      rows.push_back({{"case", name}, {"outcome", result}, {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});
+      fmt::print("{:<60} {}\n", name, result);
+    }
+    table.write(options.out / "stability.csv");
+    engine::io::write_atomically(options.out / "summary.json", nlohmann::json{{"cases", rows}}.dump(2) + "\n");
+    return 0;
+  }
+};
 }  // namespace
 
-int study_stability(const StudyOptions& options) {
-  check_study(options, "impact");
-  engine::io::CsvTable table({"case", "scene", "dim", "parameters", "time_step_policy", "steps", "limiting_criterion",
-                              "max_density_error", "energy_drift", "min_pair_distance_over_dx", "clumped_fraction", "phi_max",
-                              "outcome"});
-  nlohmann::json rows = nlohmann::json::array();
-  int index = 0;
-  for (const auto& c : cases()) {
-    StudyOptions o = options;
-    o.dim = c.dim;
-    const CaseResult r = run_case(o, c.scene, fmt::format("case{:02d}", index++), c.overrides);
-    const auto& s = r.summary;
-    std::map<std::string, std::string> last;  // a later override wins, as in the run
-    for (const auto& [k, v] : c.overrides) last[k] = v;
-    std::string parameters;
-    for (const auto& [k, v] : c.overrides)
-      if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
-    const auto& f = s["final_state"];
-    const std::string result = outcome(r);
-    table.add_text_row({"\"" + c.name + "\"", c.scene, std::to_string(c.dim), "\"" + parameters + "\"", "\"" + c.policy + "\"",
-                        std::to_string(s["steps"].get<long>()), most_frequent_limit(s["dt_limited_by"]),
-                        format_number(f["max_density_error"].get<double>()), energy_drift(s),
-                        f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
-                        format_number(f["clumped_fraction"].get<double>()),
-                        s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
-                        "\"" + result + "\""});
-    rows.push_back({{"case", c.name}, {"outcome", result}, {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});
-    fmt::print("{:<60} {}\n", c.name, result);
-  }
-  table.write(options.out / "stability.csv");
-  engine::io::write_atomically(options.out / "summary.json", nlohmann::json{{"cases", rows}}.dump(2) + "\n");
-  return 0;
+const Study& stability_study() {
+  static const Stability study;
+  return study;
 }
 
 }  // namespace sph::studies

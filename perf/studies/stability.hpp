@@ -6,10 +6,10 @@
 // the energy drift of Verlet and kick-drift-kick at several CFL numbers on an undamped oscillating
 // drop. One row a case: parameters, time-step policy, steps, limiting criterion, largest density
 // error, energy drift, closest pair over dx, outcome. Writes stability.csv.
-#include "study_runner.hpp"
+#include "study.hpp"
 
 namespace sph::studies {
 
-int study_stability(const StudyOptions& options);
+const Study& stability_study();  // one unit a case: case00, case01, ...
 
 }  // namespace sph::studies

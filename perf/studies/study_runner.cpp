@@ -29,8 +29,7 @@ scenarios::ParamSet case_params(const StudyOptions& options, const std::string& 
 }
 }  // namespace
 
-void check_study(const StudyOptions& options, const std::string& scene) {
-  scenarios::check_output_folder(options.out, options.force);
+void check_overrides(const StudyOptions& options, const std::string& scene) {
   const scenarios::Scene* s = nullptr;
   case_params(options, scene, {}, s);
 }

@@ -18,6 +18,7 @@ struct StudyOptions {
   bool force = false;
   bool quiet = false;
   int threads = 0;
+  nlohmann::json arguments = nlohmann::json::object();  // the study's own (study.hpp's list)
 };
 
 struct CaseResult {
@@ -30,9 +31,8 @@ struct CaseResult {
 CaseResult run_case(const StudyOptions& options, const std::string& scene, const std::string& name,
                     const Overrides& overrides);
 
-// Checks (without creating it) that the study's folder may be written, and validates the user's
-// overrides against `scene` before any case runs.
-void check_study(const StudyOptions& options, const std::string& scene);
+// Validates the user's overrides against `scene` before any case runs (BadInput).
+void check_overrides(const StudyOptions& options, const std::string& scene);
 
 // Runs `script` (a file in perf/plots/) with the system Python on `args`; logs and carries on if
 // it fails (plots are a convenience: the CSV is the result).

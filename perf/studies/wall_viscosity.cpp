@@ -23,55 +23,93 @@ namespace {
 // φ_max is found to 0.3% of the experiment's 1.30: a third of the 1% Table 1 asks for.
 constexpr double phi_tolerance = 0.004;
 const Overrides until_phi_max{{"run_until", "phi_max"}, {"frame_every", "0"}};
-}  // namespace
 
-int calibrate_wall_viscosity(const StudyOptions& options, double target_phi, bool write_table) {
-  if (!(target_phi > 0.5 && target_phi < 10.0))
-    throw scenarios::BadInput("--target-phi must be in (0.5, 10)");
-  check_study(options, "impact");
-  const WallViscosityFit fit = fit_wall_viscosity(options, target_phi, phi_tolerance, until_phi_max, "");
-  write_runs(fit.runs, options.out / "wall_viscosity_calibration.csv");
-  const nlohmann::json summary = {{"target_phi_max", target_phi}, {"nu_wall", fit.nu_wall},
-                                  {"phi_max", fit.phi_max}, {"converged", fit.converged},
-                                  {"verdict", fit.verdict}, {"runs", fit.runs.size()}};
-  engine::io::write_atomically(options.out / "summary.json", summary.dump(2) + "\n");
-  fmt::print("{:<8} {:>14} {:>9} {:>12}\n", "run", "nu_wall m2/s", "phi_max", "t_phi_max ms");
-  for (const auto& r : fit.runs) fmt::print("{:<8} {:>14.5g} {:>9.4f} {:>12.2f}\n", r.name, r.nu_wall, r.phi_max, r.t_phi_max_ms);
-  fmt::print("{}\n", fit.verdict);
-  if (write_table && fit.converged) {
-    Overrides paper = until_phi_max;
-    paper.emplace_back("nu_wall", format_number(scenarios::paper_nu_wall));
-    const ImpactOutcome at_paper = run_impact(options, "paper_nu", paper);
-    const auto summary_of = [&](const std::string& name) {
-      std::ifstream in(options.out / name / "summary.json");
-      return nlohmann::json::parse(in);
-    };
-    const auto params = summary_of(at_paper.name)["params"];
+// One unit: the calibration is a sequence of runs, each chosen from the last.
+class WallViscosityCalibration final : public Study {
+ public:
+  std::string name() const override { return "calibrate-wall-viscosity"; }
+
+  std::vector<Unit> units(const StudyOptions& options) const override {
+    const double target_phi = options.arguments.at("target_phi").get<double>();
+    if (!(target_phi > 0.5 && target_phi < 10.0)) throw scenarios::BadInput("--target-phi must be in (0.5, 10)");
+    return {{"calibration", nlohmann::json::object()}};
+  }
+
+  void run(const StudyOptions& options, const Unit& unit) const override {
+    StudyOptions o = options;
+    o.out = options.out / unit.name;
+    const double target_phi = options.arguments["target_phi"].get<double>();
+    const WallViscosityFit fit = fit_wall_viscosity(o, target_phi, phi_tolerance, until_phi_max, "");
+    nlohmann::json summary = {{"target_phi_max", target_phi}, {"nu_wall", fit.nu_wall}, {"phi_max", fit.phi_max},
+                              {"converged", fit.converged}, {"verdict", fit.verdict}, {"runs", outcomes_json(fit.runs)}};
+    if (options.arguments["write"].get<bool>() && fit.converged) {
+      Overrides paper = until_phi_max;
+      paper.emplace_back("nu_wall", format_number(scenarios::paper_nu_wall));
+      const ImpactOutcome at_paper = run_impact(o, "paper_nu", paper);
+      std::ifstream in(o.out / at_paper.name / "summary.json");
+      summary["paper_nu"] = {{"phi_max", at_paper.phi_max}, {"params", nlohmann::json::parse(in)["params"]}};
+    }
+    engine::io::write_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+  }
+
+  int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override {
+    const nlohmann::json& s = results.front().summary;
+    const auto runs = outcomes_of(s["runs"]);
+    write_runs(runs, options.out / "wall_viscosity_calibration.csv");
+    const nlohmann::json summary = {{"target_phi_max", s["target_phi_max"]}, {"nu_wall", s["nu_wall"]},
+                                    {"phi_max", s["phi_max"]}, {"converged", s["converged"]},
+                                    {"verdict", s["verdict"]}, {"runs", runs.size()}};
+    engine::io::write_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+    fmt::print("{:<8} {:>14} {:>9} {:>12}\n", "run", "nu_wall m2/s", "phi_max", "t_phi_max ms");
+    for (const auto& r : runs) fmt::print("{:<8} {:>14.5g} {:>9.4f} {:>12.2f}\n", r.name, r.nu_wall, r.phi_max, r.t_phi_max_ms);
+    fmt::print("{}\n", s["verdict"].get<std::string>());
+    if (s.contains("paper_nu")) write_calibration_row(options, s);
+    return 0;
+  }
+
+ private:
+  // Stores the calibrated ν' beside the paper's in scenarios/wall_viscosity_calibration.csv.
+  static void write_calibration_row(const StudyOptions& options, const nlohmann::json& s) {
+    const auto& params = s["paper_nu"]["params"];
+    const double paper_phi = s["paper_nu"]["phi_max"].get<double>();
     const std::string key = fmt::format("{},{},{},{},{},{},", options.dim, params["kernel"].get<std::string>(),
                                         format_number(params["h_over_dx"].get<double>()),
                                         format_number(params["dx"].get<double>()),
                                         format_number(params["d0"].get<double>()),
                                         format_number(params["v0"].get<double>()));
-    const std::string row = key + fmt::format("{},{},{},{},{}", format_number(target_phi), format_number(fit.nu_wall),
-                                              format_number(fit.phi_max), format_number(at_paper.phi_max), today());
+    const std::string row = key + fmt::format("{},{},{},{},{}", format_number(s["target_phi_max"].get<double>()),
+                                              format_number(s["nu_wall"].get<double>()),
+                                              format_number(s["phi_max"].get<double>()), format_number(paper_phi), today());
     const auto table = std::filesystem::path(SPHDROP_SOURCE_DIR) / "scenarios" / "wall_viscosity_calibration.csv";
     replace_table_row(table, key, row);
     fmt::print("the paper's nu' = {} m^2/s gives phi_max = {:.4f}; wrote {} (rebuild to use it)\n",
-               scenarios::paper_nu_wall, at_paper.phi_max, table.string());
+               scenarios::paper_nu_wall, paper_phi, table.string());
   }
-  return 0;
-}
+};
 
-int study_wall_viscosity(const StudyOptions& options) {
-  check_study(options, "impact");
-  const std::vector<double> viscosities{1e-2, 1e-4, 1e-6};
-  std::vector<ImpactOutcome> runs;
-  for (double nu : viscosities) {
-    Overrides o = until_phi_max;
-    o.emplace_back("nu_wall", format_number(nu));
-    runs.push_back(run_impact(options, fmt::format("nu_wall_{:g}", nu), o));
-    if (runs.back().failed) throw std::runtime_error("impact run failed: " + runs.back().failure);
+const std::vector<double> viscosities{1e-2, 1e-4, 1e-6};
+
+// One unit a wall viscosity.
+class WallViscosityStudy final : public Study {
+ public:
+  std::string name() const override { return "wall-viscosity"; }
+
+  std::vector<Unit> units(const StudyOptions& options) const override {
+    std::vector<Unit> units;
+    for (double nu : viscosities) {
+      Overrides o = until_phi_max;
+      o.emplace_back("nu_wall", format_number(nu));
+      units.push_back(run_unit_spec(fmt::format("nu_wall_{:g}", nu), "impact", options.dim, o));
+    }
+    return units;
   }
+
+  int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override;
+};
+
+int WallViscosityStudy::collect(const StudyOptions& options, const std::vector<UnitResult>& results) const {
+  std::vector<ImpactOutcome> runs;
+  for (const auto& r : results) runs.push_back(read_impact(r.folder, r.unit.name));
   // The curves on a common time axis: each run's φ linearly interpolated to the first run's
   // sample times (the runs' samples fall at slightly different times after their first contact).
   const auto& t = runs.front().t_ms;
@@ -123,6 +161,17 @@ int study_wall_viscosity(const StudyOptions& options) {
   for (const auto& v : verdicts) fmt::print("{}\n", v);
   make_plot("plot_wall_viscosity.py", {options.out.string()});
   return 0;
+}
+}  // namespace
+
+const Study& wall_viscosity_calibration() {
+  static const WallViscosityCalibration study;
+  return study;
+}
+
+const Study& wall_viscosity_study() {
+  static const WallViscosityStudy study;
+  return study;
 }
 
 }  // namespace sph::studies

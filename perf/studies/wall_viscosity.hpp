@@ -2,13 +2,15 @@
 // The wall-viscosity commands: `calibrate wall-viscosity --target-phi X` (the ν' that gives
 // φ_max = X) and `study wall-viscosity` (the paper's Fig. 4: ν' ∈ {1e-2, 1e-4, 1e-6} m²/s and a
 // verdict on each of its three claims).
-#include "study_runner.hpp"
+#include "study.hpp"
 
 namespace sph::studies {
 
 // With `write`, also runs the paper's ν' = 1e-2 m²/s and stores both in
 // scenarios/wall_viscosity_calibration.csv, which `nu_wall=auto` reads after a rebuild.
-int calibrate_wall_viscosity(const StudyOptions& options, double target_phi, bool write_table);
-int study_wall_viscosity(const StudyOptions& options);
+// One unit, the calibration. arguments: "target_phi", "write".
+const Study& wall_viscosity_calibration();
+// One unit a wall viscosity.
+const Study& wall_viscosity_study();
 
 }  // namespace sph::studies
