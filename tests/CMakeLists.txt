@@ -18,3 +18,12 @@ add_test(NAME vtk_frames_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOUR
 
 # Checkpoints: SIGKILL and SIGINT mid-run, resumed to the same checksum as an uninterrupted run.
 add_test(NAME checkpoint_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/io/test_checkpoint.sh $<TARGET_FILE:sphdrop>)
+
+# Planned studies (perf/studies/unit_runner.hpp): a coarse Table 1 direct and planned under GNU
+# parallel -j 2, killed half-way and rerun, gives the same table1.csv and checksums.
+add_test(NAME study_plan_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/perf/studies/test_plan.sh $<TARGET_FILE:sphdrop>)
+# The same under a single-node Slurm that the test starts and stops (installing slurm-wlm and
+# munge with tools/setup-slurm.sh if they are missing; 77, skipped, only if it cannot).
+add_test(NAME study_plan_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/perf/studies/test_slurm.sh $<TARGET_FILE:sphdrop>
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(study_plan_slurm PROPERTIES SKIP_RETURN_CODE 77)

@@ -73,6 +73,11 @@ TEST_CASE("bad input: scenes, dimensions, files and options") {
       {"--threads 0 scenes", "--threads"},
       {"calibrate tension --sigma -1 --out OUT", "--sigma must be in (0, 10] N/m"},
       {"calibrate wall-viscosity --target-phi 20 --out OUT", "--target-phi must be in (0.5, 10)"},
+      {"calibrate wall-viscosity --target-phi 20 --plan OUT", "--target-phi must be in (0.5, 10)"},
+      {"study stability --set dxx=1e-4 --plan OUT", "unknown parameter 'dxx'"},
+      {"sweep table1 --out /nonexistent/sphdrop --plan OUT", "--plan DIR is the plan's folder and its results': drop --out"},
+      {"collect OUT", "no plan.json there (not a folder written by --plan DIR)"},
+      {"unit OUT We8.28", "no plan.json there"},
   };
   for (const auto& c : cases) check_rejected(c);
   std::filesystem::remove(config);
