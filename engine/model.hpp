@@ -19,6 +19,7 @@ enum class EscapePolicy { Stop, Remove };
 // kernel as eq. 6 has it; nowhere (p⁺ = max(p, 0), the internal energy clipped to match); or
 // through the cohesion's cubic B-spline W̃, whose W̃'' < 0 inside r < 1.2 h keeps close pairs
 // apart under tension (the paper's reason for giving tension its own kernel).
+enum class WallBoundary { Dynamic, Extrapolated };
 enum class TaitTension { PressureKernel, Clipped, TensionKernel };
 
 struct Model {
@@ -55,6 +56,9 @@ struct Model {
   double wall_viscosity = 0.0;    // m²/s; scenes may change it between steps
   WallDrag wall_drag = WallDrag::Implicit;
   bool tangential_wall_friction = false;  // ν' drags the velocity along the wall only
+  // The wall's pressure: its own continuity density (dynamic boundary condition), or extrapolated
+  // from the fluid (Adami, Hu & Adams 2012).
+  WallBoundary wall_boundary = WallBoundary::Dynamic;
 
   // Optional fluid–wall attraction (the paper's Fig. 6): a = 2 k_a Σ_wall m_j ∇W_a(r; h).
   bool adhesion = false;

@@ -17,6 +17,7 @@
 #include "stages/integrate.hpp"
 #include "stages/tension_density.hpp"
 #include "stages/wall_forces.hpp"
+#include "stages/wall_pressure.hpp"
 
 namespace sph::engine {
 
@@ -251,6 +252,17 @@ void Simulation<D>::build_graph() {
       }, {forces.back()});
     }
     if (model_.wall) {
+      NodeId wall_pressure_ready = pressure;
+      if (model_.wall_boundary == WallBoundary::Extrapolated) {
+        wall_pressure_ready = graph_.add("wall_pressure", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            wall_pressure<D>(r, list_, W, eos, model_.gravity, particles_.kind, particles_.position, particles_.density,
+                             particles_.pressure, derivatives_.pressure_over_density2);
+          });
+          check_finite("wall_pressure", "pressure", particles_.pressure, 1);
+        }, {pressure});
+        readers.push_back(wall_pressure_ready);
+      }
       forces.push_back(graph_.add("wall_forces", [=, this] {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
                                     model_.artificial_viscosity, model_.c0, model_.h, tangential};
@@ -261,7 +273,7 @@ void Simulation<D>::build_graph() {
         });
         check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
         check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);
-      }, {pressure}));
+      }, {wall_pressure_ready}));
       contributions.push_back(derivatives_.wall_acceleration);
     }
     if (model_.damping_rate > 0.0) {

@@ -62,6 +62,8 @@ std::vector<ParamSpec> make_registry() {
       {"wall_drag", T::Choice, "", "wall friction integration", 0, 0, false, false, {"implicit", "explicit"}},
       {"wall_friction", T::Choice, "", "the wall viscosity drags the whole velocity (eq. 3), or its tangential part only",
        0, 0, false, false, {"full", "tangential"}},
+      {"wall_boundary", T::Choice, "", "wall pressure: the wall's own continuity density (dynamic boundary condition), "
+       "or extrapolated from the fluid (Adami et al. 2012)", 0, 0, false, false, {"dynamic", "extrapolated"}},
       {"integrator", T::Choice, "", "time integrator", 0, 0, false, false, {"verlet", "kdk"}},
       {"skin", T::Real, "dx", "neighbour-list skin, in units of dx (0 = rebuild every step)", 0, 4},
       {"search", T::Choice, "", "neighbour search", 0, 0, false, false, {"cell-list", "kd-tree"}},

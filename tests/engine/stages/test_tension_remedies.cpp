@@ -80,9 +80,11 @@ TEST_CASE("tension kernel: the Tait tension adds to the cohesion through W~, -m 
   engine::cohesion<3>({0, 2}, list, W_tension, k, kind, x, mass, tension, routed);
   const double dW = W_tension.dW(1.5 * h);  // < 0
   REQUIRE(dW < 0.0);
-  // p̃/ρ̃² = −k for each, plus min(p, 0)/ρ²: both pull 0 towards 1 (+x).
-  CHECK(plain[0][0] == doctest::Approx(-m * (-2 * k) * dW));
-  CHECK(routed[0][0] == doctest::Approx(-m * (-2 * k - 3.0e-3) * dW));
+  // p̃/ρ̃² = −k for each, plus min(p, 0)/ρ²: −m (s_0 + s_1) (dW~/r) x_01 with x_01 = −r e_x, so
+  // both pull 0 towards 1 (+x).
+  CHECK(plain[0][0] > 0.0);
+  CHECK(plain[0][0] == doctest::Approx(m * (-2 * k) * dW));
+  CHECK(routed[0][0] == doctest::Approx(m * (-2 * k - 3.0e-3) * dW));
   CHECK(routed[1][0] == doctest::Approx(-routed[0][0]));
 }
 
