@@ -31,13 +31,18 @@ find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/sphdrop_version.hpp @ONLY)
-# The surface-tension calibration table is compiled in; editing the CSV re-runs this step.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenarios/tension_calibration.csv)
-file(READ scenarios/tension_calibration.csv SPH_TENSION_TABLE)
-configure_file(scenarios/tension_table.hpp.in ${CMAKE_BINARY_DIR}/generated/tension_table.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenarios/wall_viscosity_calibration.csv)
-file(READ scenarios/wall_viscosity_calibration.csv SPH_WALL_TABLE)
-configure_file(scenarios/wall_table.hpp.in ${CMAKE_BINARY_DIR}/generated/wall_table.hpp @ONLY)
+
+# The layers, each a target that links only the layers below it: kernels < engine < scenarios <
+# app < the sphdrop executable (perf/'s benchmarks sit beside app, on scenarios). An include from a
+# lower layer into a higher one fails the build (tools/check_layers.sh, run before any layer
+# compiles, and the ctest `layers`).
+file(GLOB_RECURSE SPH_LAYER_SOURCES CONFIGURE_DEPENDS kernels/*pp engine/*pp scenarios/*pp app/*pp perf/*pp)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/layers.ok
+                   COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_SOURCE_DIR}
+                   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/layers.ok
+                   DEPENDS ${SPH_LAYER_SOURCES} tools/check_layers.sh
+                   COMMENT "Checking that no layer includes a higher one")
+add_custom_target(sph_layers DEPENDS ${CMAKE_BINARY_DIR}/layers.ok)
 
 # kernels/: header-only value types.
 add_library(sph_kernels INTERFACE)
@@ -49,27 +54,39 @@ add_library(sph_engine STATIC ${SPH_ENGINE_SOURCES})
 target_include_directories(sph_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sph_engine PUBLIC sph_kernels TBB::tbb Eigen3::Eigen spdlog::spdlog
                                  nlohmann_json::nlohmann_json PRIVATE nanoflann::nanoflann)
+add_dependencies(sph_engine sph_layers)
 
-# scenarios/: scene objects (drop, wall, adhesion) and the named scenes.
+# scenarios/: scene objects (drop, wall, adhesion), the named scenes, their probes and the runner.
 file(GLOB SPH_SCENARIO_SOURCES CONFIGURE_DEPENDS scenarios/*.cpp scenarios/probes/*.cpp scenarios/scenes/*.cpp)
 add_library(sph_scenarios STATIC ${SPH_SCENARIO_SOURCES})
 target_link_libraries(sph_scenarios PUBLIC sph_engine tomlplusplus::tomlplusplus)
 
-# perf/studies: the multi-run studies and sweeps the CLI offers.
-file(GLOB SPH_STUDY_SOURCES CONFIGURE_DEPENDS perf/studies/*.cpp)
-if(SPH_STUDY_SOURCES)
-  add_library(sph_studies STATIC ${SPH_STUDY_SOURCES})
-  target_link_libraries(sph_studies PUBLIC sph_scenarios)
-  target_compile_definitions(sph_studies PRIVATE SPHDROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  set(SPH_STUDIES sph_studies)
-endif()
+# app/: the commands of the CLI and the multi-run commands (calibrate, sweep, study, plan, collect).
+file(GLOB SPH_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/cli/*.cpp app/studies/*.cpp)
+list(REMOVE_ITEM SPH_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/cli/main.cpp)
+add_library(sph_app STATIC ${SPH_APP_SOURCES})
+target_link_libraries(sph_app PUBLIC sph_scenarios CLI11::CLI11)
 
-# The CLI: a thin main over the engine.
-file(GLOB SPH_CLI_SOURCES CONFIGURE_DEPENDS engine/cli/*.cpp)
-add_executable(sphdrop ${SPH_CLI_SOURCES})
-target_link_libraries(sphdrop PRIVATE sph_scenarios ${SPH_STUDIES} CLI11::CLI11)
-target_compile_definitions(sphdrop PRIVATE SPHDROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The executable: main() alone, over the app layer.
+add_executable(sphdrop app/cli/main.cpp)
+target_link_libraries(sphdrop PRIVATE sph_app)
 set_target_properties(sphdrop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Run-time data (scenarios/data_folder.hpp): the calibration tables, the experiment's tables and
+# the plot scripts, in share/sphdrop beside the binary in the build tree and under the prefix
+# once installed (cmake --install build --prefix DIR: DIR/bin/sphdrop, DIR/share/sphdrop/).
+set(SPH_DATA_DESTINATION share/sphdrop)
+file(GLOB_RECURSE SPH_DATA_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/data data/*)
+file(GLOB SPH_PLOT_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/app app/plots/*.py)
+foreach(file ${SPH_DATA_FILES})
+  configure_file(data/${file} ${CMAKE_BINARY_DIR}/${SPH_DATA_DESTINATION}/${file} COPYONLY)
+endforeach()
+foreach(file ${SPH_PLOT_FILES})
+  configure_file(app/${file} ${CMAKE_BINARY_DIR}/${SPH_DATA_DESTINATION}/${file} COPYONLY)
+endforeach()
+install(TARGETS sphdrop RUNTIME DESTINATION bin)
+install(DIRECTORY data/ DESTINATION ${SPH_DATA_DESTINATION})
+install(DIRECTORY app/plots DESTINATION ${SPH_DATA_DESTINATION} FILES_MATCHING PATTERN "*.py")
 
 enable_testing()
 add_subdirectory(tests)

@@ -7,7 +7,7 @@ tools/setup.sh
 build/sphdrop --version
 out=out/impact
 build/sphdrop run impact --out "$out" --force
-/usr/bin/python3 perf/plots/plot_run.py "$out" > /dev/null
+/usr/bin/python3 app/plots/plot_run.py "$out" > /dev/null
 /usr/bin/python3 tools/impact_report.py "$out"
 echo
 echo "The 2D run beside it: build/sphdrop run impact --dim 2 --out out/impact-2d"

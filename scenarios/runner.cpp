@@ -16,6 +16,7 @@
 #include "engine/diagnostics.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/vtk.hpp"
+#include "engine/memory_estimate.hpp"
 #include "engine/stages/guards.hpp"
 
 namespace sph::scenarios {
@@ -44,6 +45,8 @@ nlohmann::json params_json(const ParamSet& params) {
   return j;
 }
 
+// Written with fmt, not toml++: toml++ 3.3 prints every double at 17 significant digits (0.05 as
+// 0.050000000000000003), where fmt's shortest form reads back to the same double and to a person.
 std::string params_toml(const ParamSet& params) {
   std::string toml = fmt::format("# sphdrop parameters of a run of scene {}, every value as used.\n"
                                  "# Repeat it with: sphdrop run {} --config THIS_FILE\n", params.scene(), params.scene());
@@ -315,8 +318,38 @@ RunResult run_setup(SceneSetup<D> setup, ParamSet& params, const RunOptions& opt
 }
 }  // namespace
 
+ParamSet without_relaxation(const ParamSet& params) {
+  ParamSet layout = params;
+  if (layout.has("relax_time")) layout.set("relax_time", "0");
+  return layout;
+}
+
+namespace {
+template <int D>
+engine::MemoryEstimate estimate_run(const Scene& scene, const ParamSet& params) {
+  ParamSet layout = without_relaxation(params);
+  const SceneSetup<D> setup = [&] {
+    if constexpr (D == 2) return scene.build2(layout);
+    else return scene.build3(layout);
+  }();
+  return engine::estimate_memory<D>(setup.particles.count(engine::Kind::Fluid), setup.particles.count(engine::Kind::Wall),
+                                    setup.model);
+}
+}  // namespace
+
 RunResult run_scene(const Scene& scene, ParamSet& params, const RunOptions& options) {
-  check_output_folder(options.out, options.force);
+  if (!options.dry_run) check_output_folder(options.out, options.force);
+  const engine::MemoryEstimate estimate =
+      options.dim == 2 ? estimate_run<2>(scene, params) : estimate_run<3>(scene, params);
+  const auto available = engine::available_memory();
+  if (options.dry_run) {
+    fmt::print("{}", engine::describe(estimate, available));
+    return {};
+  }
+  if (available && estimate.total_bytes() > *available)
+    throw BadInput(fmt::format("the run would need about {:.2f} GB and {:.2f} GB is available: choose a coarser dx "
+                               "(`sphdrop run {} --dry-run` prints the estimate; SPHDROP_MEMORY_LIMIT sets the limit)",
+                               estimate.total_bytes() / 1e9, *available / 1e9, params.scene()));
   if (options.dim == 2) return run_setup<2>(scene.build2(params), params, options, nullptr);
   return run_setup<3>(scene.build3(params), params, options, nullptr);
 }
@@ -346,8 +379,7 @@ RunResult resume_scene(const Scene& scene, ParamSet& params, const RunOptions& o
   r.get(magic), r.get(skipped.scene), r.get(skipped.dim), r.get(skipped.params_toml);
   // The scene is rebuilt for its model and probes; its particles are replaced by the checkpoint's,
   // so the drop's relaxation is skipped.
-  ParamSet build_params = params;
-  if (build_params.has("relax_time")) build_params.set("relax_time", "0");
+  ParamSet build_params = without_relaxation(params);
   if (options.dim == 2) return run_setup<2>(scene.build2(build_params), params, options, &r);
   return run_setup<3>(scene.build3(build_params), params, options, &r);
 }

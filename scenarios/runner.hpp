@@ -16,6 +16,7 @@ struct RunOptions {
   int threads = 0;            // recorded in the summary (the caller sets the thread limit)
   int dim = 3;
   double checkpoint_every = 0.0;  // s of simulated time between checkpoints (0 = none)
+  bool dry_run = false;           // print the memory estimate and run nothing
 };
 
 struct RunResult {
@@ -23,8 +24,10 @@ struct RunResult {
   nlohmann::json summary;
 };
 
-// Throws BadInput (before anything is written) for an existing folder without `force` or for
-// parameters the scene rejects.
+// Throws BadInput (before anything is written) for an existing folder without `force`, for
+// parameters the scene rejects, or for a run whose memory estimate (engine/memory_estimate.hpp,
+// from the scene laid out without its relaxation) exceeds the memory available; with dry_run,
+// prints that estimate and runs nothing.
 RunResult run_scene(const Scene& scene, ParamSet& params, const RunOptions& options);
 
 // A checkpoint (OUT/checkpoint.bin, written every checkpoint_every and on SIGINT) starts with the
@@ -38,6 +41,10 @@ CheckpointHeader read_checkpoint_header(const std::filesystem::path& folder, std
 // Continues a run from `checkpoint` (the bytes read_checkpoint_header returned), writing into the
 // same folder; it ends with the same state, bit for bit, as the run would have uninterrupted.
 RunResult resume_scene(const Scene& scene, ParamSet& params, const RunOptions& options, const std::string& checkpoint);
+
+// The parameters that build a scene's particles and model without relaxing its drop (no
+// simulation runs): for the memory estimate, a resumed run and the stage graph.
+ParamSet without_relaxation(const ParamSet& params);
 
 // Checks the output folder can be used (exists → needs force); creates nothing.
 void check_output_folder(const std::filesystem::path& out, bool force);

@@ -4,11 +4,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
-#include <string>
-#include <vector>
 
-#include "tension_table.hpp"
+#include "calibrations.hpp"
 
 namespace sph::scenarios {
 
@@ -22,38 +19,14 @@ double continuum_sigma(int dim, double k, double rho0, double tension_h) {
   return continuum_coefficient(dim) * k * rho0 * rho0 * tension_h;
 }
 
-namespace {
-struct Row {
-  CalibrationKey key;
-  double ratio;
-};
-
-std::vector<Row> parse_table() {
-  std::vector<Row> rows;
-  std::istringstream in{std::string(tension_calibration_csv)};
-  std::string line;
-  std::getline(in, line);  // header: dim,kernel,h_over_dx,tension_h_factor,k_ratio,...
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::istringstream cellstream(line);
-    for (std::string cell; std::getline(cellstream, cell, ',');) cells.push_back(cell);
-    if (cells.size() < 5) continue;
-    const auto kernel = kernels::parse_kernel(cells[1]);
-    if (!kernel) continue;
-    rows.push_back({{std::stoi(cells[0]), *kernel, std::stod(cells[2]), std::stod(cells[3])}, std::stod(cells[4])});
-  }
-  return rows;
-}
-}  // namespace
-
 std::optional<double> calibration_ratio(const CalibrationKey& key) {
-  static const std::vector<Row> rows = parse_table();
-  for (const auto& r : rows)
-    if (r.key.dim == key.dim && r.key.kernel == key.kernel &&
-        std::abs(r.key.h_over_dx - key.h_over_dx) < 1e-9 &&
-        std::abs(r.key.tension_h_factor - key.tension_h_factor) < 1e-9)
-      return r.ratio;
+  // dim,kernel,h_over_dx,tension_h_factor,k_ratio,sigma_target,dx,radius,period_ms,rayleigh_period_ms,date
+  for (const auto& c : calibration_rows("tension_calibration.csv", {"dim", "kernel", "h_over_dx", "tension_h_factor", "k_ratio"})) {
+    const auto kernel = kernels::parse_kernel(c[1]);
+    if (kernel && std::stoi(c[0]) == key.dim && *kernel == key.kernel && std::abs(std::stod(c[2]) - key.h_over_dx) < 1e-9 &&
+        std::abs(std::stod(c[3]) - key.tension_h_factor) < 1e-9)
+      return std::stod(c[4]);
+  }
   return std::nullopt;
 }
 

@@ -3,7 +3,8 @@
 // flat interface, σ = C_D k ρ0² h̃ with C_2 = 5/(7π) and C_3 = 31/140, is the starting guess; the
 // discrete model's σ differs, and `sphdrop calibrate tension` measures the ratio
 // k_calibrated / k_continuum that restores it, per dimension, kernel, h/dx and h̃/h. The table is
-// scenarios/tension_calibration.csv, compiled in.
+// tension_calibration.csv, read at run time (calibrations.hpp: the user's rows before the shipped
+// data/calibrations/ ones).
 #include <optional>
 
 #include "kernels/kernel_kind.hpp"

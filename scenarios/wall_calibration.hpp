@@ -3,7 +3,7 @@
 // for its own wall; sphdrop's dynamic-boundary wall, on which the fluid rides about h above the
 // wall surface, transmits the same ν' far more weakly (only the kernel's tail overlaps), so it
 // needs a larger one. `sphdrop calibrate wall-viscosity --target-phi X --write` measures it; the
-// table is scenarios/wall_viscosity_calibration.csv, compiled in, keyed by dimension, kernel,
+// table is wall_viscosity_calibration.csv, read at run time (calibrations.hpp), keyed by dimension, kernel,
 // h/dx, dx, d0 and v0. `nu_wall=auto` takes the calibrated value where the key matches, else the
 // paper's 1e-2 m²/s.
 #include <optional>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what a single-node Slurm needs (Debian's slurm-wlm: slurmctld, slurmd, the client
 # commands; munge for its authentication), only what is missing. Heavy, so not in setup.sh: the
-# Slurm test (tests/perf/studies/test_slurm.sh) calls it. Exit 0 when everything is installed.
+# Slurm test (tests/app/studies/test_slurm.sh) calls it. Exit 0 when everything is installed.
 set -euo pipefail
 
 packages=(slurm-wlm munge)

@@ -80,21 +80,21 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<d
   return fit;
 }
 
-Line fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.size() < 2) throw std::invalid_argument("fit_line: too few points");
-  const double n = static_cast<double>(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+Polynomial fit_polynomial(const std::vector<double>& x, const std::vector<double>& y, int degree) {
+  if (x.size() != y.size() || x.size() < static_cast<std::size_t>(degree) + 1)
+    throw std::invalid_argument("fit_polynomial: too few points");
+  Eigen::MatrixXd A(x.size(), degree + 1);
+  const Eigen::Map<const Eigen::VectorXd> b(y.data(), static_cast<Eigen::Index>(y.size()));
   for (std::size_t k = 0; k < x.size(); ++k)
-    sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k], syy += y[k] * y[k];
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  const double intercept = (sy - slope * sx) / n;
-  const double ss_total = syy - sy * sy / n;
-  double ss_res = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const double r = y[k] - intercept - slope * x[k];
-    ss_res += r * r;
-  }
-  return {intercept, slope, ss_total > 0 ? 1.0 - ss_res / ss_total : 1.0};
+    for (int p = 0; p <= degree; ++p) A(k, p) = std::pow(x[k], p);
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+  const double total = (b.array() - b.mean()).square().sum(), residual = (A * c - b).squaredNorm();
+  return {std::vector<double>(c.data(), c.data() + c.size()), total > 0 ? 1.0 - residual / total : 1.0};
+}
+
+Line fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const Polynomial p = fit_polynomial(x, y, 1);
+  return {p.c[0], p.c[1], p.r_squared};
 }
 
 }  // namespace sph::scenarios

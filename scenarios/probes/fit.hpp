@@ -1,6 +1,7 @@
 #pragma once
 // Curve fits the probes use: a damped cosine (oscillation period and damping, robust to
-// particle noise where counting zero crossings is not) and a straight line.
+// particle noise where counting zero crossings is not) and polynomials (a straight line, the
+// Table 1 sweep's parabola), by one Eigen least-squares solve.
 #include <vector>
 
 namespace sph::scenarios {
@@ -20,9 +21,17 @@ struct DampedCosine {
 DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y, double omega_min,
                                double omega_max);
 
+// y ≈ c[0] + c[1] x + … + c[degree] x^degree by least squares (Eigen's column-pivoting QR), with
+// the fit's R² (1 where y does not vary).
+struct Polynomial {
+  std::vector<double> c;
+  double r_squared;
+};
+Polynomial fit_polynomial(const std::vector<double>& x, const std::vector<double>& y, int degree);
+
 struct Line {
   double intercept, slope, r_squared;
 };
-Line fit_line(const std::vector<double>& x, const std::vector<double>& y);
+Line fit_line(const std::vector<double>& x, const std::vector<double>& y);  // fit_polynomial of degree 1
 
 }  // namespace sph::scenarios
