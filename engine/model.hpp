@@ -42,6 +42,8 @@ struct Model {
   // Monaghan's (2000) artificial stress where p < 0: ε, 0 = none (exponent n = 4, reference
   // spacing dx).
   double artificial_stress = 0.0;
+  // Particle shifting with the free-surface treatment (stages/particle_shift.hpp): A, 0 = none.
+  double shifting = 0.0;
 
   // Cohesion (eq. 5, 6): p̃ = −k ρ̃² on a cubic B-spline of smoothing length h̃.
   bool cohesion = false;

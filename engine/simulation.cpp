@@ -15,6 +15,7 @@
 #include "stages/gravity.hpp"
 #include "stages/guards.hpp"
 #include "stages/integrate.hpp"
+#include "stages/particle_shift.hpp"
 #include "stages/tension_density.hpp"
 #include "stages/wall_forces.hpp"
 #include "stages/wall_pressure.hpp"
@@ -28,7 +29,7 @@ void Derivatives<D>::resize(std::size_t n) {
   pressure_over_density2.assign(n, 0.0);
   tension_over_density2.assign(n, 0.0);
   diffusion_rate.assign(n, 0.0);
-  for (auto* v : {&drag_normal, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
+  for (auto* v : {&drag_normal, &shift, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
                   &adhesion_acceleration, &acceleration})
     v->assign(n, Vec<D>::Zero());
 }
@@ -361,6 +362,22 @@ void Simulation<D>::build_graph() {
         check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
       }, readers);
       graph_.add("time_step", time_step, {close});
+      if (model_.shifting > 0.0) {  // after every reader of this step's positions and the closing kick
+        const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx};
+        std::vector<NodeId> after = readers;
+        after.push_back(close);
+        const NodeId shift = graph_.add("particle_shift", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,
+                              particles_.velocity, particles_.mass, particles_.density, derivatives_.shift);
+          });
+        }, after);
+        graph_.add("apply_shift", [=, this] {
+          for_blocks(n, [&](IndexRange r) { apply_shift<D>(r, particles_.kind, derivatives_.shift, particles_.position); });
+          check_finite("apply_shift", "position", doubles(particles_.position), D);
+          check_domain("apply_shift");
+        }, {shift});
+      }
     } else {
       const NodeId chosen = graph_.add("time_step", time_step, readers);
       graph_.add("verlet_update", [=, this] {

@@ -14,6 +14,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("tait_tension", "pressure-kernel");
   p.define("delta_sph", "0");
   p.define("artificial_stress", "0");
+  p.define("shifting", "0");
   p.define("cfl", "0.2");
   p.define("integrator", "kdk");
   p.define("dt", "0");
@@ -52,6 +53,9 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
                    : tension == "tension-kernel" ? TaitTension::TensionKernel : TaitTension::PressureKernel;
   m.density_diffusion = p.real("delta_sph");
   m.artificial_stress = p.real("artificial_stress");
+  m.shifting = p.real("shifting");
+  if (m.shifting > 0 && m.integrator != Integrator::KickDriftKick)
+    throw BadInput("parameter shifting > 0 needs integrator = kdk (the shift closes a kick-drift-kick step)");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
   m.fixed_dt = p.real("dt");

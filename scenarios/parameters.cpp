@@ -50,6 +50,8 @@ std::vector<ParamSpec> make_registry() {
       {"delta_sph", T::Real, "", "delta-SPH density diffusion coefficient (0 = none; 0.1 is usual)", 0, 1},
       {"artificial_stress", T::Real, "", "Monaghan's artificial stress epsilon where p < 0 (0 = none; 0.2 is usual)",
        0, 1},
+      {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual)",
+       0, 20},
       {"cfl", T::Real, "", "acoustic Courant number", 0, 1, true},
       {"t_end", T::Real, "s", "simulated time", 0, 1e3, true},
       {"steps", T::Integer, "", "run this many steps instead of t_end (0 = use t_end)", 0, 1e9},

@@ -191,13 +191,16 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   if (!rows_.empty()) {
     const Row& first = rows_.front();
     const Row& last = rows_.back();
-    double peak_clumped = 0.0, peak_noise = 0.0;
-    for (const Row& r : rows_) peak_clumped = std::max(peak_clumped, r.clumped), peak_noise = std::max(peak_noise, r.noise);
+    double peak_clumped = 0.0, peak_noise = 0.0, peak_wall = 0.0;
+    for (const Row& r : rows_)
+      peak_clumped = std::max(peak_clumped, r.clumped), peak_noise = std::max(peak_noise, r.noise),
+      peak_wall = std::max(peak_wall, r.wall_internal);
     const double contact_kinetic = contact_start_ ? row_at(*contact_start_).kinetic : first.kinetic;
     impact["energy_J"] = {{"initial_kinetic", first.kinetic}, {"kinetic_at_contact", contact_kinetic},
                           {"final_kinetic", last.kinetic}, {"final_surface", last.surface},
                           {"final_internal", last.internal}, {"final_wall_internal", last.wall_internal},
-                          {"final_dissipated", last.dissipated}, {"peak_noise", peak_noise}};
+                          {"peak_wall_internal", peak_wall}, {"final_dissipated", last.dissipated},
+                          {"peak_noise", peak_noise}};
     impact["peak_noise_over_contact_kinetic"] = contact_kinetic > 0 ? peak_noise / contact_kinetic : 0.0;
     impact["peak_clumped_fraction"] = peak_clumped;
   }

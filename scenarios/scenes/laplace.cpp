@@ -20,7 +20,9 @@ class Laplace final : public SceneBase<Laplace> {
     declare_fluid(p, 0.072);
     declare_drop(p, 5e-3, 0.2e-3);  // d0: the largest drop (R from 1.1 to 2.5 mm: R ≫ h̃)
     p.set("tension_diagnostics", "true");
-    p.define("damping_rate", "0");
+    // Damped to static equilibrium by default: undamped, the drops' interior rings acoustically by
+    // ±100 Pa, as much as the jumps (docs/surface-tension.md); 2500/s settles them within 3.5 ms.
+    p.define("damping_rate", "2500");
     return p;
   }
   template <int D>

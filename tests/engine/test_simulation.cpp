@@ -100,10 +100,20 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
         with(kdk_core, {"cohesion", "wall_forces"}));
   // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
   const test::Overrides laplace{{"relax_time", "0"}, {"dx", "0.08e-3"}};
-  CHECK(graph_of<2>("laplace", laplace) == with(kdk_core, {"cohesion", "tension_density"}));
-  auto damped = laplace;
-  damped.emplace_back("damping_rate", "2500");
-  CHECK(graph_of<2>("laplace", damped) == with(kdk_core, {"cohesion", "damping", "tension_density"}));
+  CHECK(graph_of<2>("laplace", laplace) == with(kdk_core, {"cohesion", "damping", "tension_density"}));
+  auto undamped = laplace;
+  undamped.emplace_back("damping_rate", "0");
+  CHECK(graph_of<2>("laplace", undamped) == with(kdk_core, {"cohesion", "tension_density"}));
+  // The tension remedies and wall options add their stages only when switched on.
+  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"delta_sph", "0.1"}}) ==
+        with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"shifting", "2"}}) ==
+        with(kdk_core, {"apply_shift", "cohesion", "gravity", "particle_shift", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"wall_boundary", "extrapolated"}}) ==
+        with(kdk_core, {"cohesion", "gravity", "wall_forces", "wall_pressure"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"tait_tension", "clip"}, {"artificial_stress", "0.2"},
+                                     {"wall_friction", "tangential"}}) ==
+        with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
   // The Verlet graph has one update stage and no density drift stage.
   CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"integrator", "verlet"}}) ==
         sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",

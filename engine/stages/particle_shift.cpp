@@ -1,0 +1,66 @@
+#include "particle_shift.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/pair_loop.hpp"
+#include "instantiate.hpp"
+
+namespace sph::engine {
+
+namespace {
+template <int D>
+struct ShiftSums {
+  double concentration = 0.0;                 // Σ_j V_j W_ij
+  Vec<D> gradient = Vec<D>::Zero();           // ∇C_i = Σ_j V_j ∇_i W_ij
+  Vec<D> anti_clumping = Vec<D>::Zero();      // Σ_j [1 + R f⁴] V_j ∇_i W_ij
+};
+constexpr double clumping_weight = 0.2;  // R, Sun et al. (2017)
+}  // namespace
+
+template <int D, class Kernel>
+void particle_shift(IndexRange range, const NeighbourList& list, const Kernel& W, const ParticleShift& shift, double dt,
+                    std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                    std::span<const double> mass, std::span<const double> density, std::span<Vec<D>> displacement) {
+  gather_pairs<ShiftSums<D>, D>(
+      range, list, Segment::Near, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      [&](ShiftSums<D>& s, std::size_t, std::uint32_t j, const Vec<D>& xij, double r2) {
+        const double r = std::sqrt(r2), w = W.W(r), volume = mass[j] / density[j];
+        const double f = w / shift.reference_W, f2 = f * f;
+        const Vec<D> grad = (volume * W.dW(r) / std::max(r, 1e-9 * W.h)) * xij;
+        s.concentration += volume * w;
+        s.gradient += grad;
+        s.anti_clumping += (1.0 + clumping_weight * f2 * f2) * grad;
+      },
+      [&](std::size_t i, const ShiftSums<D>& s) {
+        displacement[i] = Vec<D>::Zero();
+        if (kind[i] != Kind::Fluid) return;
+        const double concentration = s.concentration + mass[i] / density[i] * W.W(0.0);
+        if (concentration < shift.isolated) return;
+        Vec<D> d = -(shift.coefficient * W.h * velocity[i].norm() * dt) * s.anti_clumping;
+        if (concentration < shift.interior && s.gradient.squaredNorm() > 0) {
+          const Vec<D> n = s.gradient.normalized();
+          d -= d.dot(n) * n;
+        }
+        const double length = d.norm();
+        if (length > shift.max_shift) d *= shift.max_shift / length;
+        displacement[i] = d;
+      });
+}
+
+template <int D>
+void apply_shift(IndexRange range, std::span<const Kind> kind, std::span<const Vec<D>> displacement,
+                 std::span<Vec<D>> position) {
+  for (std::size_t i = range.begin; i < range.end; ++i)
+    if (kind[i] == Kind::Fluid) position[i] += displacement[i];
+}
+
+#define SPH_INSTANTIATE(D, K)                                                                    \
+  template void particle_shift<D, K>(IndexRange, const NeighbourList&, const K&, const ParticleShift&, double, \
+                                     std::span<const Kind>, std::span<const Vec<D>>, std::span<const Vec<D>>, \
+                                     std::span<const double>, std::span<const double>, std::span<Vec<D>>);
+SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
+template void apply_shift<2>(IndexRange, std::span<const Kind>, std::span<const Vec<2>>, std::span<Vec<2>>);
+template void apply_shift<3>(IndexRange, std::span<const Kind>, std::span<const Vec<3>>, std::span<Vec<3>>);
+
+}  // namespace sph::engine
