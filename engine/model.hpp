@@ -18,9 +18,10 @@ enum class EscapePolicy { Stop, Remove };
 // Where the Tait equation's tension (p < 0) acts between fluid particles: through the pressure
 // kernel as eq. 6 has it; nowhere (p⁺ = max(p, 0), the internal energy clipped to match); or
 // through the cohesion's cubic B-spline W̃, whose W̃'' < 0 inside r < 1.2 h keeps close pairs
-// apart under tension (the paper's reason for giving tension its own kernel).
-enum class WallBoundary { Dynamic, Extrapolated };
+// apart under tension (the paper's reason for giving tension its own kernel). Without cohesion
+// there is no W̃ loop and TensionKernel clips. docs/fast-impacts.md measures the three.
 enum class TaitTension { PressureKernel, Clipped, TensionKernel };
+enum class WallBoundary { Dynamic, Extrapolated };
 
 struct Model {
   // Resolution (m).
