@@ -9,7 +9,7 @@ V0_RANGE = (0.45, 1.0)  # m/s, the span of the paper's Fig. 5
 
 
 def reached(t):
-    """Rows whose calibration reached the experiment (the others' ν' is only the last one tried)."""
+    """Rows whose calibration reached the experiment (the others' ν' is where φ_max was largest)."""
     return np.array([not v.startswith("not reachable") for v in t["verdict"]])
 
 
@@ -22,9 +22,9 @@ def plot_phi_max(folder, t):
     for column, label, style in series:
         ax.plot(t["We"], t[column], style, ms=7, mfc="none", mew=1.5, label=label)
     short = ~reached(t)
-    if short.any():  # the calibrated marker there is the frictionless bound, not a match
+    if short.any():  # the calibrated marker there is the largest φ_max over ν', not a match
         ax.plot(t["We"][short], t["phi_max_sphdrop_calibrated"][short], "x", color="C3", ms=9,
-                label="not reachable: φ_max at the smallest ν' tried")
+                label="not reachable: the largest φ_max over ν'")
     ax.set_xlabel("Weber number We = ρ v0² d0 / σ (–)")
     ax.set_ylabel("maximum spreading ratio φ_max (–)")
     ax.set_title("Table 1: maximum spreading ratio")

@@ -1,6 +1,7 @@
 #pragma once
 // Impact runs as the studies use them: one run's φ_max, its time and φ(t); and the bracketed
-// root search for the wall viscosity ν' that gives a target φ_max.
+// search for the wall viscosity ν' that gives a target φ_max.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,11 +35,22 @@ struct WallViscosityFit {
   std::vector<ImpactOutcome> runs;
 };
 
-// Finds ν' with |φ_max(ν') − target| ≤ tolerance by false position (Illinois) on log10 ν', over a
-// bracket [1e-4, 1e-1] m²/s widened by decades (down to 1e-7, up to 10) until it holds the target.
-// φ_max(ν') is monotone decreasing: more friction, less spreading. `base` applies to every run.
+// Finds ν' with |φ_max(ν') − target| ≤ tolerance on the branch where more friction spreads less,
+// over log10 ν' ∈ [−7, 1] (search_wall_viscosity below, with each evaluation an impact run);
+// `base` applies to every run, and max_runs bounds their number.
 WallViscosityFit fit_wall_viscosity(const StudyOptions& options, double target, double tolerance,
                                     const Overrides& base, const std::string& prefix, int max_runs = 9);
+
+// The search of fit_wall_viscosity over any φ_max(log10 ν'), which it calls at most max_runs times
+// and never twice at one point. φ_max(ν') is not monotone at We 20–27.5 (docs/impact-and-table1.md):
+// it rises with ν' up to about 1e-4 m²/s, then falls. So the search first looks for the maximum
+// (decades from 1e-4, then parabolic or golden-section steps only until a point reaches the target
+// or the maximum is pinned below it) and says "not reachable" with the largest φ_max found when the
+// target lies above it; otherwise it takes the root on the high-ν' side of the maximum by Illinois
+// false position, and says "friction saturates" when even ν' = 10 m²/s spreads too far. Returns
+// everything but `runs`, which stays empty (the caller's φ_max_at keeps its own).
+WallViscosityFit search_wall_viscosity(const std::function<double(double log_nu)>& phi_max_at, double target,
+                                       double tolerance, int max_runs = 9);
 
 // Writes the runs of a fit as a CSV: name, nu_wall, phi_max, t_phi_max_ms, wall_time_s.
 void write_runs(const std::vector<ImpactOutcome>& runs, const std::filesystem::path& path);
