@@ -56,8 +56,10 @@ target_link_libraries(sph_engine PUBLIC sph_kernels TBB::tbb Eigen3::Eigen spdlo
                                  nlohmann_json::nlohmann_json PRIVATE nanoflann::nanoflann)
 add_dependencies(sph_engine sph_layers)
 
-# scenarios/: scene objects (drop, wall, adhesion), the named scenes, their probes and the runner.
-file(GLOB SPH_SCENARIO_SOURCES CONFIGURE_DEPENDS scenarios/*.cpp scenarios/probes/*.cpp scenarios/scenes/*.cpp)
+# scenarios/: scene objects (drop, wall, adhesion), the named scenes, their probes (analyzers) and
+# updaters, the run layer (run/: schedule, loop, checkpoint format; writers/) and the runner.
+file(GLOB SPH_SCENARIO_SOURCES CONFIGURE_DEPENDS scenarios/*.cpp scenarios/probes/*.cpp scenarios/scenes/*.cpp
+     scenarios/run/*.cpp scenarios/updaters/*.cpp scenarios/writers/*.cpp)
 add_library(sph_scenarios STATIC ${SPH_SCENARIO_SOURCES})
 target_link_libraries(sph_scenarios PUBLIC sph_engine tomlplusplus::tomlplusplus)
 

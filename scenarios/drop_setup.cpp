@@ -30,19 +30,19 @@ DropScene resolve_drop_scene(ParamSet& p, int dim, double speed, double extra_pr
 }
 
 template <int D>
-engine::Particles<D> drop_particles(const DropScene& s, const engine::Vec<D>& centre,
-                                    const engine::Vec<D>& velocity) {
-  engine::Particles<D> drop;
-  add_drop<D>(drop, {s.radius, centre, engine::Vec<D>::Zero(), s.layout}, s.res.dx, s.fluid.rho0);
-  engine::Model relax_model = s.model;
+void add_drop_particles(SceneSetup<D>& setup, const DropScene& s, const engine::Vec<D>& centre,
+                        const VelocityField<D>& velocity) {
+  DropRelaxation<D> relaxation{setup.particles.size(), 0, s.model, s.relax_time, velocity};
   for (int d = 0; d < D; ++d)
-    relax_model.domain_lo[d] = centre[d] - 4 * s.radius, relax_model.domain_hi[d] = centre[d] + 4 * s.radius;
-  engine::Particles<D> relaxed = relax_drop<D>(drop, relax_model, s.relax_time);
-  for (std::size_t i = 0; i < relaxed.size(); ++i) relaxed.velocity[i] = relaxed.velocity_previous[i] = velocity;
-  return relaxed;
+    relaxation.model.domain_lo[d] = centre[d] - 4 * s.radius, relaxation.model.domain_hi[d] = centre[d] + 4 * s.radius;
+  relaxation.count =
+      add_drop<D>(setup.particles, {s.radius, centre, engine::Vec<D>::Zero(), s.layout}, s.res.dx, s.fluid.rho0);
+  for (std::size_t i = relaxation.first; i < setup.particles.size(); ++i)
+    setup.particles.velocity[i] = setup.particles.velocity_previous[i] = velocity(setup.particles.position[i]);
+  setup.relaxations.push_back(std::move(relaxation));
 }
 
-template engine::Particles<2> drop_particles<2>(const DropScene&, const engine::Vec<2>&, const engine::Vec<2>&);
-template engine::Particles<3> drop_particles<3>(const DropScene&, const engine::Vec<3>&, const engine::Vec<3>&);
+template void add_drop_particles<2>(SceneSetup<2>&, const DropScene&, const engine::Vec<2>&, const VelocityField<2>&);
+template void add_drop_particles<3>(SceneSetup<3>&, const DropScene&, const engine::Vec<3>&, const VelocityField<3>&);
 
 }  // namespace sph::scenarios

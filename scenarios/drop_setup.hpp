@@ -1,10 +1,12 @@
 #pragma once
 // The steps every drop scene shares: parameters for the drop, the resolved fluid and numerics
-// applied to a model, and the drop's particles (laid out, then relaxed at rest).
+// applied to a model, and the drop's particles (laid out, with their relaxation declared for the
+// runner to run).
 #include "drop.hpp"
 #include "fluid.hpp"
 #include "numerics.hpp"
 #include "relax.hpp"
+#include "scene.hpp"
 
 namespace sph::scenarios {
 
@@ -23,9 +25,19 @@ struct DropScene {
 // extra pressure (hydrostatic, ...) the scene expects.
 DropScene resolve_drop_scene(ParamSet& params, int dim, double speed, double extra_pressure = 0.0);
 
-// The drop's particles at `centre`, relaxed at rest, then given `velocity`.
+// The initial velocity field of a drop: its value at a particle's position.
 template <int D>
-engine::Particles<D> drop_particles(const DropScene& scene, const engine::Vec<D>& centre,
-                                    const engine::Vec<D>& velocity);
+using VelocityField = std::function<engine::Vec<D>(const engine::Vec<D>&)>;
+template <int D>
+VelocityField<D> uniform_velocity(const engine::Vec<D>& velocity) {
+  return [velocity](const engine::Vec<D>&) { return velocity; };
+}
+
+// Appends the drop's particles at `centre` to the setup's, given `velocity`, and declares their
+// relaxation (at rest, for the scene's relax_time, in a domain of ±4 radii around the drop), after
+// which they are given `velocity` again.
+template <int D>
+void add_drop_particles(SceneSetup<D>& setup, const DropScene& scene, const engine::Vec<D>& centre,
+                        const VelocityField<D>& velocity);
 
 }  // namespace sph::scenarios

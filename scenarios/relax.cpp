@@ -42,8 +42,28 @@ engine::Particles<D> relax_drop(const engine::Particles<D>& drop, engine::Model 
   return relaxed;
 }
 
+template <int D>
+void relax_drops(engine::Particles<D>& particles, const std::vector<DropRelaxation<D>>& drops) {
+  for (const auto& drop : drops) {
+    if (drop.duration <= 0.0) continue;
+    engine::Particles<D> alone;
+    for (std::size_t i = drop.first; i < drop.first + drop.count; ++i)
+      alone.add(particles.kind[i], particles.mass[i], particles.position[i], particles.velocity[i], particles.density[i]);
+    const engine::Particles<D> relaxed = relax_drop<D>(alone, drop.model, drop.duration);
+    for (std::size_t k = 0; k < drop.count; ++k) {
+      const std::size_t i = drop.first + k;
+      particles.position[i] = relaxed.position[k];
+      particles.density[i] = relaxed.density[k];
+      particles.density_previous[i] = relaxed.density_previous[k];
+      particles.velocity[i] = particles.velocity_previous[i] = drop.velocity(relaxed.position[k]);
+    }
+  }
+}
+
 template engine::Particles<2> relax_drop<2>(const engine::Particles<2>&, engine::Model, double);
 template engine::Particles<3> relax_drop<3>(const engine::Particles<3>&, engine::Model, double);
+template void relax_drops<2>(engine::Particles<2>&, const std::vector<DropRelaxation<2>>&);
+template void relax_drops<3>(engine::Particles<3>&, const std::vector<DropRelaxation<3>>&);
 template void append_particles<2>(engine::Particles<2>&, const engine::Particles<2>&);
 template void append_particles<3>(engine::Particles<3>&, const engine::Particles<3>&);
 

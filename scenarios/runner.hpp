@@ -1,10 +1,14 @@
 #pragma once
-// Runs one scene: builds it, steps the simulation to t_end (or a fixed number of steps), samples
-// the probes, writes frames, and writes the INTERFACE.md outputs (summary.json, stages.json,
-// params.toml and each probe's files) into the output folder.
+// Runs one scene: builds it, relaxes its drops, puts its operations and the run's writers on a
+// schedule (scenarios/run/schedule.hpp), and runs the loop (scenarios/run/run_loop.hpp); the
+// writers write the INTERFACE.md outputs (summary.json, stages.json, params.toml, frames,
+// checkpoints and each probe's files) into the output folder.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "run/checkpoint.hpp"
+#include "run/output_folder.hpp"
+#include "run/params_file.hpp"
 #include "scene.hpp"
 
 namespace sph::scenarios {
@@ -20,39 +24,18 @@ struct RunOptions {
 };
 
 struct RunResult {
-  int exit_code = 0;  // 0 success, 3 numerical failure
+  int exit_code = 0;  // 0 success, 1 interrupted, 3 numerical failure
   nlohmann::json summary;
 };
 
 // Throws BadInput (before anything is written) for an existing folder without `force`, for
 // parameters the scene rejects, or for a run whose memory estimate (engine/memory_estimate.hpp,
-// from the scene laid out without its relaxation) exceeds the memory available; with dry_run,
+// from the scene as built, before its relaxation) exceeds the memory available; with dry_run,
 // prints that estimate and runs nothing.
 RunResult run_scene(const Scene& scene, ParamSet& params, const RunOptions& options);
 
-// A checkpoint (OUT/checkpoint.bin, written every checkpoint_every and on SIGINT) starts with the
-// scene, its dimension and its parameters, so a run continues from its folder alone.
-struct CheckpointHeader {
-  std::string scene;
-  int dim = 0;
-  std::string params_toml;
-};
-CheckpointHeader read_checkpoint_header(const std::filesystem::path& folder, std::string& bytes);
 // Continues a run from `checkpoint` (the bytes read_checkpoint_header returned), writing into the
 // same folder; it ends with the same state, bit for bit, as the run would have uninterrupted.
 RunResult resume_scene(const Scene& scene, ParamSet& params, const RunOptions& options, const std::string& checkpoint);
-
-// The parameters that build a scene's particles and model without relaxing its drop (no
-// simulation runs): for the memory estimate, a resumed run and the stage graph.
-ParamSet without_relaxation(const ParamSet& params);
-
-// Checks the output folder can be used (exists → needs force); creates nothing.
-void check_output_folder(const std::filesystem::path& out, bool force);
-// Creates (or, with force, empties) the output folder.
-void prepare_output_folder(const std::filesystem::path& out, bool force);
-
-// The parameters as JSON values (numbers, strings, booleans), and as TOML.
-nlohmann::json params_json(const ParamSet& params);
-std::string params_toml(const ParamSet& params);
 
 }  // namespace sph::scenarios

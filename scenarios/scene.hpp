@@ -1,7 +1,10 @@
 #pragma once
-// A scene: the particles and model a run starts from, and the probes that measure it. Scenes are
-// compositions of the scene objects (fluid, numerics, drop, wall, adhesion); each named scene in
-// scenes/ is a few lines that put them together.
+// A scene: the particles and model a run starts from, the relaxation its drops need before it,
+// and the operations that act during it (scenarios/run/operations.hpp: the updaters that change
+// the model, the analyzers, here called probes, that measure it). Scenes are compositions of the
+// scene objects (fluid, numerics, drop, wall, adhesion); each named scene in scenes/ is a few
+// lines that put them together. Building one runs no simulation: the runner relaxes its drops
+// (scenarios/relax.hpp) before the run loop.
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,31 +13,21 @@
 
 #include "engine/simulation.hpp"
 #include "parameters.hpp"
+#include "relax.hpp"
+#include "run/operations.hpp"
 
 namespace sph::scenarios {
-
-// A measurement taken between steps. It may steer the run (the wall-viscosity switch) or end it
-// early (the drop has left the wall), and writes its results at the end.
-template <int D>
-class Probe {
- public:
-  virtual ~Probe() = default;
-  virtual void sample(engine::Simulation<D>& sim) = 0;
-  virtual bool finished(const engine::Simulation<D>&) const { return false; }
-  virtual void report(const std::filesystem::path& out, nlohmann::json& summary) const = 0;
-  // What it has measured so far, for checkpoints.
-  virtual void save(engine::io::BinaryWriter& out) const = 0;
-  virtual void load(engine::io::BinaryReader& in) = 0;
-};
 
 template <int D>
 struct SceneSetup {
   engine::Particles<D> particles;
   engine::Model model;
-  std::vector<std::unique_ptr<Probe<D>>> probes;
+  std::vector<DropRelaxation<D>> relaxations;              // run before the run loop
+  std::vector<std::unique_ptr<Updater<D>>> updaters;       // act after every step
+  std::vector<std::unique_ptr<Analyzer<D>>> analyzers;     // sample every sample_every
   double t_end = 0.0;          // s
   std::size_t steps = 0;       // > 0: run exactly this many steps instead
-  double sample_every = 0.0;   // s between probe samples
+  double sample_every = 0.0;   // s between the analyzers' samples
   double frame_every = 0.0;    // s between VTK frames, 0 = none
   std::size_t nan_step = 0;    // guard test hook
 };

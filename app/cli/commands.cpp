@@ -119,8 +119,7 @@ studies::StudyOptions study_options(const CommonOptions& options, const std::str
 
 int print_graph(const CommonOptions& options, std::ostream& out) {
   SceneRequest request = resolve_request(options);
-  // The graph depends on the model alone: the scene is built without its relaxation.
-  request.params = scenarios::without_relaxation(request.params);
+  // The graph depends on the model alone (building a scene runs no simulation).
   auto print = [&](const auto& setup) {
     using Setup = std::decay_t<decltype(setup)>;
     constexpr int D = decltype(Setup::particles)::dimension;

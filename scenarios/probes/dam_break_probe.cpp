@@ -19,7 +19,7 @@ template <int D>
 double DamBreakProbe<D>::dimensionless_time(double t) const { return t * std::sqrt(2.0 * g_ / a_); }
 
 template <int D>
-void DamBreakProbe<D>::sample(engine::Simulation<D>& sim) {
+void DamBreakProbe<D>::sample(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   double front = 0.0, height = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -13,11 +13,11 @@
 namespace sph::scenarios {
 
 template <int D>
-class DamBreakProbe final : public Probe<D> {
+class DamBreakProbe final : public Analyzer<D> {
  public:
   DamBreakProbe(double width, double gravity, double dx, double band)
       : a_(width), g_(gravity), dx_(dx), band_(band) {}
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
   void load(engine::io::BinaryReader& in) override { in.get(rows_); }

@@ -10,7 +10,7 @@
 namespace sph::scenarios {
 
 template <int D>
-void DropProbe<D>::sample(engine::Simulation<D>& sim) {
+void DropProbe<D>::sample(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   Row row;
   row.t = sim.time();

@@ -11,10 +11,10 @@
 namespace sph::scenarios {
 
 template <int D>
-class DropProbe final : public Probe<D> {
+class DropProbe final : public Analyzer<D> {
  public:
   explicit DropProbe(std::optional<double> wall_top = std::nullopt) : wall_top_(wall_top) {}
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
   void load(engine::io::BinaryReader& in) override { in.get(rows_); }

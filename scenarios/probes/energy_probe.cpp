@@ -9,7 +9,7 @@
 namespace sph::scenarios {
 
 template <int D>
-void EnergyProbe<D>::sample(engine::Simulation<D>& sim) {
+void EnergyProbe<D>::sample(const engine::Simulation<D>& sim) {
   const engine::Energy e = engine::energy(sim);
   rows_.push_back({sim.time(), e.kinetic, e.internal, e.cohesion, e.gravity});
 }

@@ -8,9 +8,9 @@
 namespace sph::scenarios {
 
 template <int D>
-class EnergyProbe final : public Probe<D> {
+class EnergyProbe final : public Analyzer<D> {
  public:
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
   void load(engine::io::BinaryReader& in) override { in.get(rows_); }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "engine/diagnostics.hpp"
 #include "engine/io/atomic_file.hpp"
@@ -15,56 +16,18 @@ namespace sph::scenarios {
 namespace {
 constexpr std::array<double, 5> paper_instants{0.0, 2e-3, 4.5e-3, 9.5e-3, 14.8e-3};  // s after contact
 constexpr double liftoff_confirmation = 0.2e-3;  // s without contact before lift-off is declared
-
-// φ of a set of lateral offsets: twice the mean over 16 azimuthal sectors (2D: the two sides) of the
-// outermost offset's distance from `centre`, plus dx (a particle stands for a cell of width dx); and
-// the same with the largest sector in place of the mean.
-template <int D>
-std::pair<double, double> sector_reach(const std::vector<engine::Vec<D>>& lateral, const engine::Vec<D>& centre,
-                                       double dx, double d0) {
-  if (lateral.empty()) return {0.0, 0.0};
-  constexpr int sectors = D == 2 ? 2 : 16;
-  std::array<double, sectors> reach{};
-  for (const auto& offset : lateral) {
-    const engine::Vec<D> r = offset - centre;
-    int sector;
-    if constexpr (D == 2) sector = r[0] < 0 ? 0 : 1;
-    else sector = std::min(sectors - 1, static_cast<int>((std::atan2(r[1], r[0]) + M_PI) / (2 * M_PI) * sectors));
-    reach[sector] = std::max(reach[sector], r.norm());
-  }
-  double mean_reach = 0.0;
-  for (double r : reach) mean_reach += r / sectors;
-  return {(2.0 * mean_reach + dx) / d0, (2.0 * *std::max_element(reach.begin(), reach.end()) + dx) / d0};
-}
-
-template <int D>
-engine::Vec<D> mean(const std::vector<engine::Vec<D>>& points) {
-  engine::Vec<D> sum = engine::Vec<D>::Zero();
-  for (const auto& x : points) sum += x;
-  return points.empty() ? sum : engine::Vec<D>(sum / static_cast<double>(points.size()));
-}
 }  // namespace
 
 template <int D>
-void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
+void ImpactProbe<D>::sample(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const double t = sim.time();
-  // Lateral offsets from the impact axis of every fluid particle and of those in contact.
-  std::vector<engine::Vec<D>> lateral, lateral_contact;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != engine::Kind::Fluid) continue;
-    engine::Vec<D> offset = p.position[i] - config_.axis;
-    offset[D - 1] = 0.0;
-    lateral.push_back(offset);
-    const double height = p.position[i][D - 1] - config_.wall_surface;
-    if (height >= config_.contact_height) continue;
-    lowest_in_contact_ = std::min(lowest_in_contact_, height);
-    lateral_contact.push_back(offset);
-  }
-  const std::size_t contact = lateral_contact.size();
-  const auto [phi, phi_extent] = sector_reach<D>(lateral_contact, mean<D>(lateral_contact), config_.dx, config_.d0);
+  const ContactLine line = contact_line<D>(p, config_.contact, config_.contact.contact_height);
+  const std::size_t contact = line.count;
+  const double phi = line.phi, phi_extent = line.phi_extent;
+  lowest_in_contact_ = std::min(lowest_in_contact_, line.lowest_height);
   const double phi_spread =
-      contact > 0 ? sector_reach<D>(lateral, mean<D>(lateral), config_.dx, config_.d0).first : 0.0;
+      contact > 0 ? contact_line<D>(p, config_.contact, std::numeric_limits<double>::infinity()).phi : 0.0;
   if (phi_spread > phi_spread_max_) phi_spread_max_ = phi_spread, t_phi_spread_max_ = t;
   // The running mean over the last 5 samples belongs to the middle sample's time.
   recent_phi_.emplace_back(t, phi);
@@ -77,7 +40,7 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
   if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
   const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
-  rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.wall_surface, com_velocity[D - 1],
+  rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.contact.wall_surface, com_velocity[D - 1],
                    e.kinetic, engine::velocity_noise(sim),
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.wall_internal,
                    e.gravity, initial_total_ - e.total(), engine::clumped_fraction(sim), engine::tension_fraction(sim)});
@@ -86,14 +49,10 @@ void ImpactProbe<D>::sample(engine::Simulation<D>& sim) {
     if (!contact_start_) contact_start_ = t;
     last_contact_ = t;
     if (smooth_phi > phi_max_) phi_max_ = smooth_phi, t_phi_max_ = smooth_t;
-    // The contact line recedes: switch the wall viscosity once (spreading → recoil).
-    if (!switched_ && smooth_phi < 0.98 * phi_max_) {
-      switched_ = t;
-      sim.set_wall_viscosity(config_.nu_recoil);
-    }
   } else if (contact_start_ && !liftoff_ && t - *last_contact_ >= liftoff_confirmation) {
     liftoff_ = *last_contact_;
   }
+  if (!switched_ && sim.model().wall_viscosity != config_.nu_spread) switched_ = t;
   if (contact_start_ && next_snapshot_ < paper_instants.size() &&
       t - *contact_start_ >= paper_instants[next_snapshot_] - 1e-12) {
     std::vector<engine::Vec<D>> fluid;
@@ -160,7 +119,7 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   summary["t_phi_spread_max_ms"] = ms(contact_start_ ? std::optional<double>(t_phi_spread_max_) : std::nullopt);
   nlohmann::json impact = {
       {"contact_started_at_s", contact_start_ ? nlohmann::json(*contact_start_) : nlohmann::json(nullptr)},
-      {"contact_height_m", config_.contact_height},
+      {"contact_height_m", config_.contact.contact_height},
       {"lowest_fluid_height_in_contact_m", contact_start_ ? nlohmann::json(lowest_in_contact_) : nlohmann::json(nullptr)},
       {"wall_viscosity_spreading_m2_per_s", config_.nu_spread},
       {"wall_viscosity_recoil_m2_per_s", config_.nu_recoil},

@@ -1,22 +1,19 @@
 #pragma once
-// Probe: a drop impact on a wall. At every sample:
+// Probe (an analyzer): a drop impact on a wall. At every sample:
 //  - contact: fluid particles whose centre is less than `contact_height` above the wall surface
 //    (h + dx/2: a drop resting on this wall rides 0.82 h (3D) to 0.86 h (2D) above it at h/dx = 2,
 //    measured on drop-on-wall; half a spacing more absorbs its fluctuation). t = 0 is
 //    the first contact.
-//  - φ = wetted diameter / d0. 3D: twice the contact line's mean radius, the outermost contact
-//    particle's distance from the contact patch's centre averaged over 16 azimuthal sectors, plus
-//    half a spacing (a particle stands for a cell of width dx); 2D: the contact particles' extent
-//    plus dx. It follows the contact line even when the centre of the patch lifts off (a ring
-//    contact), where moment-based widths read √3 too wide. φ_extent, the single outermost
-//    particle, is written too. φ_max and the recoil switch use φ averaged over 5 samples, so that
-//    a rim particle stepping in and out of the contact zone does not set them.
+//  - φ = wetted diameter / d0 (scenarios/probes/contact_line.hpp). It follows the contact line
+//    even when the centre of the patch lifts off (a ring contact), where moment-based widths read
+//    √3 too wide. φ_extent, the single outermost particle, is written too. φ_max uses φ averaged
+//    over 5 samples, so that a rim particle stepping in and out of the contact zone does not set it.
 //  - φ_spread: the same sector mean over every fluid particle, whatever its height, from the
 //    fluid's lateral centre: the spread diameter a top view sees (a sheet whose edge lifts off the
 //    contact zone still counts; so would a detached droplet), while the drop touches the wall. Its
 //    maximum is reported beside φ_max.
-//  - the wall-viscosity rule: ν' = nu_spread until the contact line recedes (φ below 98% of its
-//    maximum so far), nu_recoil from then on.
+//  - the wall-viscosity switch (scenarios/updaters/wall_viscosity_switch.hpp changes ν'): the
+//    first sample at which the model's ν' is no longer nu_spread.
 //  - contact time: when the last fluid particle leaves the contact zone (for at least 0.2 ms);
 //    the rebound: centre-of-mass height and vertical speed after lift-off.
 //  - energy budget: kinetic, surface (change of the cohesion pair potential, plus σ A0 of the
@@ -31,17 +28,17 @@
 #include <optional>
 #include <vector>
 
+#include "contact_line.hpp"
 #include "scenarios/scene.hpp"
 #include "scenarios/wall_calibration.hpp"
 
 namespace sph::scenarios {
 
 template <int D>
-class ImpactProbe final : public Probe<D> {
+class ImpactProbe final : public Analyzer<D> {
  public:
   struct Config {
-    double d0, dx, wall_surface, contact_height;  // m
-    engine::Vec<D> axis;                           // a point on the impact axis (its last coordinate unused)
+    ContactGeometry<D> contact;
     double nu_spread, nu_recoil;                   // m²/s
     double v0;                                     // m/s
     double initial_surface_energy;                 // σ A0, J (per unit depth in 2D)
@@ -51,7 +48,7 @@ class ImpactProbe final : public Probe<D> {
   explicit ImpactProbe(const Config& config) : config_(config) {}
   // The summary then reports the calibration beside what the paper's ν' gives.
   void set_wall_calibration(const WallCalibration& calibration) { calibration_ = calibration; }
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   bool finished(const engine::Simulation<D>& sim) const override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override;
@@ -75,6 +72,7 @@ class ImpactProbe final : public Probe<D> {
   std::vector<Row> rows_;
   std::optional<double> contact_start_, last_contact_, liftoff_, switched_;
   std::vector<std::pair<double, double>> recent_phi_;  // the last samples' (t, φ), for the running mean
+  // switched_: the first sample with ν' switched; contact_start_, last_contact_: samples with contact
   double phi_max_ = 0.0, t_phi_max_ = 0.0, phi_spread_max_ = 0.0, t_phi_spread_max_ = 0.0;
   double initial_total_ = 0.0, initial_cohesion_ = 0.0, lowest_in_contact_ = 1e30;
   std::vector<std::pair<double, std::vector<engine::Vec<D>>>> snapshots_;

@@ -10,7 +10,7 @@
 namespace sph::scenarios {
 
 template <int D>
-void LaplaceProbe<D>::sample(engine::Simulation<D>& sim) {
+void LaplaceProbe<D>::sample(const engine::Simulation<D>& sim) {
   if (sim.steps() == 0) return;  // no force pass yet: p/ρ² is not there for the virial
   const auto& p = sim.particles();
   virial_.resize(p.size());

@@ -18,7 +18,7 @@
 namespace sph::scenarios {
 
 template <int D>
-class LaplaceProbe final : public Probe<D> {
+class LaplaceProbe final : public Analyzer<D> {
  public:
   struct DropRange {
     std::uint32_t first_id, end_id;  // particle ids [first, end)
@@ -27,7 +27,7 @@ class LaplaceProbe final : public Probe<D> {
   };
   LaplaceProbe(std::vector<DropRange> drops, double sigma, double k, double mu, double tension_h, double settle_time)
       : drops_(std::move(drops)), sigma_(sigma), k_(k), mu_(mu), tension_h_(tension_h), settle_time_(settle_time) {}
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override {
     out.put(jumps_), out.put(local_jumps_), out.put(profile_), out.put(max_speed_), out.put(t_);

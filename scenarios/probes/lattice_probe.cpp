@@ -17,7 +17,7 @@ bool LatticeProbe<D>::interior(const engine::Vec<D>& x) const {
 }
 
 template <int D>
-void LatticeProbe<D>::sample(engine::Simulation<D>& sim) {
+void LatticeProbe<D>::sample(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const auto& list = sim.neighbours();
   double closest = 1e30, kinetic = 0.0;

@@ -10,12 +10,12 @@
 namespace sph::scenarios {
 
 template <int D>
-class LatticeProbe final : public Probe<D> {
+class LatticeProbe final : public Analyzer<D> {
  public:
   // The interior: |x_d − centre_d| < half_width for every axis.
   LatticeProbe(engine::Vec<D> centre, double half_width, double dx)
       : centre_(centre), half_width_(half_width), dx_(dx) {}
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_), out.put(rdf_); }
   void load(engine::io::BinaryReader& in) override { in.get(rows_), in.get(rdf_); }

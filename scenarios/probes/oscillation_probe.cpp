@@ -10,7 +10,7 @@
 namespace sph::scenarios {
 
 template <int D>
-void OscillationProbe<D>::sample(engine::Simulation<D>& sim) {
+void OscillationProbe<D>::sample(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const engine::Vec<D> centre = engine::fluid_centre_of_mass(p);
   engine::Vec<D> second = engine::Vec<D>::Zero();  // diagonal of the gyration tensor

@@ -11,11 +11,11 @@
 namespace sph::scenarios {
 
 template <int D>
-class OscillationProbe final : public Probe<D> {
+class OscillationProbe final : public Analyzer<D> {
  public:
   // sigma: the surface tension the run asked for (for Rayleigh's period); radius in m.
   OscillationProbe(double sigma, double rho0, double radius) : sigma_(sigma), rho0_(rho0), radius_(radius) {}
-  void sample(engine::Simulation<D>& sim) override;
+  void sample(const engine::Simulation<D>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(t_), out.put(deformation_); }
   void load(engine::io::BinaryReader& in) override { in.get(t_), in.get(deformation_); }

@@ -9,7 +9,7 @@
 
 namespace sph::scenarios {
 
-void ShapeProbe::sample(engine::Simulation<2>& sim) {
+void ShapeProbe::sample(const engine::Simulation<2>& sim) {
   const auto& p = sim.particles();
   const engine::Vec<2> centre = engine::fluid_centre_of_mass(p);
   constexpr int sectors = 72;

@@ -9,10 +9,10 @@
 
 namespace sph::scenarios {
 
-class ShapeProbe final : public Probe<2> {
+class ShapeProbe final : public Analyzer<2> {
  public:
   ShapeProbe(double dx, double rho0) : dx_(dx), rho0_(rho0) {}
-  void sample(engine::Simulation<2>& sim) override;
+  void sample(const engine::Simulation<2>& sim) override;
   void report(const std::filesystem::path& out, nlohmann::json& summary) const override;
   void save(engine::io::BinaryWriter& out) const override { out.put(rows_); }
   void load(engine::io::BinaryReader& in) override { in.get(rows_); }

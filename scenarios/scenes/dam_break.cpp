@@ -78,7 +78,7 @@ class DamBreak final : public SceneBase<DamBreak> {
     hi[D - 1] = tank + H;
     if constexpr (D == 3) hi[1] = depth + 0.5;
     set_domain<D>(setup.model, lo, hi);
-    setup.probes.push_back(std::make_unique<DamBreakProbe<D>>(a, g, dx, setup.model.narrow_support()));
+    setup.analyzers.push_back(std::make_unique<DamBreakProbe<D>>(a, g, dx, setup.model.narrow_support()));
     apply_run_control(p, setup);
     return setup;
   }

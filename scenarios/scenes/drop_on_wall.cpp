@@ -30,7 +30,7 @@ class DropOnWall final : public SceneBase<DropOnWall> {
     engine::Vec<D> centre = engine::Vec<D>::Zero();
     centre[D - 1] = wall.surface + s.radius + dx;  // a spacing above the surface: it settles onto it
     SceneSetup<D> setup;
-    setup.particles = drop_particles<D>(s, centre, engine::Vec<D>::Zero());
+    add_drop_particles<D>(setup, s, centre, uniform_velocity<D>(engine::Vec<D>::Zero()));
     add_wall<D>(setup.particles, wall, dx, s.fluid.rho0);
     setup.model = s.model;
     apply_wall(p, setup.model);
@@ -38,8 +38,8 @@ class DropOnWall final : public SceneBase<DropOnWall> {
     lo[D - 1] = wall.surface - (wall.layers + 2) * dx;
     hi[D - 1] = wall.surface + 6 * s.radius;
     set_domain<D>(setup.model, lo, hi);
-    setup.probes.push_back(std::make_unique<DropProbe<D>>(top_layer(wall, dx)));
-    setup.probes.push_back(std::make_unique<EnergyProbe<D>>());
+    setup.analyzers.push_back(std::make_unique<DropProbe<D>>(top_layer(wall, dx)));
+    setup.analyzers.push_back(std::make_unique<EnergyProbe<D>>());
     apply_run_control(p, setup);
     return setup;
   }

@@ -9,6 +9,7 @@
 
 #include "scenarios/drop_setup.hpp"
 #include "scenarios/probes/impact_probe.hpp"
+#include "scenarios/updaters/wall_viscosity_switch.hpp"
 #include "scenarios/wall.hpp"
 #include "scenarios/wall_calibration.hpp"
 #include "scenes.hpp"
@@ -62,7 +63,7 @@ class Impact final : public SceneBase<Impact> {
     if (p.is_auto("nu_wall")) p.resolve("nu_wall", calibrated ? calibrated->nu_wall : paper_nu_wall);
 
     SceneSetup<D> setup;
-    setup.particles = drop_particles<D>(s, centre, velocity);
+    add_drop_particles<D>(setup, s, centre, uniform_velocity<D>(velocity));
     add_wall<D>(setup.particles, wall, dx, s.fluid.rho0);
     setup.model = s.model;
     apply_wall(p, setup.model);
@@ -74,12 +75,13 @@ class Impact final : public SceneBase<Impact> {
     const double surface = D == 2 ? s.fluid.sigma * std::numbers::pi * d0 : s.fluid.sigma * std::numbers::pi * d0 * d0;
     using Until = typename ImpactProbe<D>::Config::Until;
     const std::string until = p.choice("run_until");
-    typename ImpactProbe<D>::Config config{d0, dx, wall.surface, contact_height, centre, p.real("nu_wall"),
-                                           p.real("nu_wall_recoil"), v0, surface,
+    const ContactGeometry<D> contact{d0, dx, wall.surface, contact_height, centre};
+    typename ImpactProbe<D>::Config config{contact, p.real("nu_wall"), p.real("nu_wall_recoil"), v0, surface,
                                            until == "phi_max" ? Until::PhiMax : until == "liftoff" ? Until::Liftoff : Until::End};
     auto probe = std::make_unique<ImpactProbe<D>>(config);
     if (calibrated) probe->set_wall_calibration(*calibrated);
-    setup.probes.push_back(std::move(probe));
+    setup.analyzers.push_back(std::move(probe));
+    setup.updaters.push_back(std::make_unique<WallViscositySwitch<D>>(contact, p.real("nu_wall_recoil")));
     apply_run_control(p, setup);
     return setup;
   }

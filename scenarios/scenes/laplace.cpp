@@ -37,7 +37,7 @@ class Laplace final : public SceneBase<Laplace> {
       engine::Vec<D> centre = engine::Vec<D>::Zero();
       centre[0] = x + s.radius;
       const auto first = static_cast<std::uint32_t>(setup.particles.size());
-      append_particles<D>(setup.particles, drop_particles<D>(s, centre, engine::Vec<D>::Zero()));
+      add_drop_particles<D>(setup, s, centre, uniform_velocity<D>(engine::Vec<D>::Zero()));
       drops.push_back({first, static_cast<std::uint32_t>(setup.particles.size()), centre, s.radius});
       x += 2 * s.radius + 4 * s.model.tension_h + 4 * s.res.dx;  // beyond the cohesion's reach
     }
@@ -47,8 +47,8 @@ class Laplace final : public SceneBase<Laplace> {
     hi[0] = x + largest;
     set_domain<D>(setup.model, lo, hi);
     const double settle = 0.25 * p.real("t_end");
-    setup.probes.push_back(std::make_unique<LaplaceProbe<D>>(drops, s.fluid.sigma, s.fluid.k, s.fluid.rho0 * s.fluid.nu,
-                                                             s.model.tension_h, settle));
+    setup.analyzers.push_back(std::make_unique<LaplaceProbe<D>>(drops, s.fluid.sigma, s.fluid.k,
+                                                                s.fluid.rho0 * s.fluid.nu, s.model.tension_h, settle));
     apply_run_control(p, setup);
     return setup;
   }

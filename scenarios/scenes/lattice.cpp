@@ -67,8 +67,8 @@ class Lattice final : public SceneBase<Lattice> {
     setup.model.wall_viscosity = 0.0;
     set_domain<D>(setup.model, engine::Vec<D>::Constant(-side), engine::Vec<D>::Constant(side));
     const double margin = 3.0 * res.h;
-    setup.probes.push_back(std::make_unique<LatticeProbe<D>>(engine::Vec<D>::Zero(), 0.5 * side - margin, dx));
-    setup.probes.push_back(std::make_unique<EnergyProbe<D>>());
+    setup.analyzers.push_back(std::make_unique<LatticeProbe<D>>(engine::Vec<D>::Zero(), 0.5 * side - margin, dx));
+    setup.analyzers.push_back(std::make_unique<EnergyProbe<D>>());
     apply_run_control(p, setup);
     return setup;
   }

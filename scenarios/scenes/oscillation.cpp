@@ -44,14 +44,13 @@ class Oscillation final : public SceneBase<Oscillation> {
     const double omega = rayleigh_omega(D, 2, sigma > 0 ? sigma : s.fluid.sigma, s.fluid.rho0, s.radius);
     const double A = p.real("amplitude") * omega * (D == 2 ? 1.0 : 0.5);
     SceneSetup<D> setup;
-    setup.particles = drop_particles<D>(s, engine::Vec<D>::Zero(), engine::Vec<D>::Zero());
-    for (std::size_t i = 0; i < setup.particles.size(); ++i)
-      setup.particles.velocity[i] = setup.particles.velocity_previous[i] =
-          mode2_velocity<D>(setup.particles.position[i], A);
+    // Relaxation keeps the drop at rest; the mode-2 field is given to the relaxed particles.
+    add_drop_particles<D>(setup, s, engine::Vec<D>::Zero(),
+                          [A](const engine::Vec<D>& x) { return mode2_velocity<D>(x, A); });
     setup.model = s.model;
     set_domain<D>(setup.model, engine::Vec<D>::Constant(-4 * s.radius), engine::Vec<D>::Constant(4 * s.radius));
-    setup.probes.push_back(std::make_unique<OscillationProbe<D>>(sigma > 0 ? sigma : s.fluid.sigma, s.fluid.rho0, s.radius));
-    setup.probes.push_back(std::make_unique<EnergyProbe<D>>());
+    setup.analyzers.push_back(std::make_unique<OscillationProbe<D>>(sigma > 0 ? sigma : s.fluid.sigma, s.fluid.rho0, s.radius));
+    setup.analyzers.push_back(std::make_unique<EnergyProbe<D>>());
     apply_run_control(p, setup);
     return setup;
   }

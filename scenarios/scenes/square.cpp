@@ -43,8 +43,8 @@ class Square final : public SceneBase<Square> {
                               {(i + 0.5) * spacing - 0.5 * side, (j + 0.5) * spacing - 0.5 * side},
                               engine::Vec<2>::Zero(), fluid.rho0);
       set_domain<2>(setup.model, engine::Vec<2>::Constant(-2 * side), engine::Vec<2>::Constant(2 * side));
-      setup.probes.push_back(std::make_unique<ShapeProbe>(spacing, fluid.rho0));
-      setup.probes.push_back(std::make_unique<EnergyProbe<2>>());
+      setup.analyzers.push_back(std::make_unique<ShapeProbe>(spacing, fluid.rho0));
+      setup.analyzers.push_back(std::make_unique<EnergyProbe<2>>());
       apply_run_control(p, setup);
       return setup;
     }

@@ -23,11 +23,11 @@ class StillDrop final : public SceneBase<StillDrop> {
   SceneSetup<D> build(ParamSet& p) const {
     DropScene s = resolve_drop_scene(p, D, 0.0);
     SceneSetup<D> setup;
-    setup.particles = drop_particles<D>(s, engine::Vec<D>::Zero(), engine::Vec<D>::Zero());
+    add_drop_particles<D>(setup, s, engine::Vec<D>::Zero(), uniform_velocity<D>(engine::Vec<D>::Zero()));
     setup.model = s.model;
     set_domain<D>(setup.model, engine::Vec<D>::Constant(-4 * s.radius), engine::Vec<D>::Constant(4 * s.radius));
-    setup.probes.push_back(std::make_unique<DropProbe<D>>());
-    setup.probes.push_back(std::make_unique<EnergyProbe<D>>());
+    setup.analyzers.push_back(std::make_unique<DropProbe<D>>());
+    setup.analyzers.push_back(std::make_unique<EnergyProbe<D>>());
     apply_run_control(p, setup);
     return setup;
   }

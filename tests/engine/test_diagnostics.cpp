@@ -13,7 +13,7 @@ namespace {
 // velocity noise and its kinetic energy.
 template <int D, class Field>
 std::pair<double, double> noise_and_kinetic(Field&& field) {
-  auto setup = test::build_scene<D>("still-drop", {{"relax_time", "0"}, {"d0", "2e-3"}});
+  auto setup = test::build_scene<D>("still-drop", {{"d0", "2e-3"}});
   auto& p = setup.particles;
   for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field(p.position[i], p.id[i]);
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);

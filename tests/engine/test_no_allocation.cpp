@@ -46,7 +46,7 @@ TEST_CASE_TEMPLATE("a step that does not rebuild allocates nothing (impact, ever
                    engine::Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
   // The impact with adhesion and ρ̃ diagnostics: every stage of the graph is in it.
-  auto setup = test::build_scene<D>("impact", {{"dx", D == 2 ? "0.1e-3" : "0.2e-3"}, {"adhesion", "0.3"},
+  auto setup = test::relaxed_scene<D>("impact", {{"dx", D == 2 ? "0.1e-3" : "0.2e-3"}, {"adhesion", "0.3"},
                                                {"tension_diagnostics", "true"}});
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   for (int s = 0; s < 50; ++s) sim.step();
@@ -67,7 +67,7 @@ TEST_CASE_TEMPLATE("a warm neighbour rebuild allocates nothing (a drop resting o
   // skin = 0 rebuilds every step; a resting drop keeps its neighbour counts, so once the
   // workspace has seen them no rebuild needs more room. (A spreading impact can still grow a
   // block's list past its high-water mark: std::vector then doubles it.)
-  auto setup = test::build_scene<D>("drop-on-wall", {{"skin", "0"}});
+  auto setup = test::relaxed_scene<D>("drop-on-wall", {{"skin", "0"}});
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   for (int s = 0; s < 100; ++s) sim.step();
   const std::size_t rebuilds_before = sim.rebuilds();

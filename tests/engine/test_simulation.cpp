@@ -30,24 +30,30 @@ TEST_CASE_TEMPLATE("linear momentum is conserved to round-off (pressure, cohesio
   constexpr int D = V::RowsAtCompileTime;
   for (const char* integrator : {"kdk", "verlet"}) {
     CAPTURE(integrator);
-    auto sim = stirred_drop<D>({{"integrator", integrator}, {"relax_time", "0"}, {"nu", "1e-4"}});
+    auto sim = stirred_drop<D>({{"integrator", integrator}, {"nu", "1e-4"}});
     const Vec<D> p0 = engine::fluid_momentum(sim.particles());
     double scale = 0.0;  // Σ m |v|: the size of the momenta that must cancel
     for (std::size_t i = 0; i < sim.particles().size(); ++i)
       scale += sim.particles().mass[i] * sim.particles().velocity[i].norm();
+    std::vector<Vec<D>> v0(sim.particles().size());  // by particle id: sorting may reorder them
+    for (std::size_t i = 0; i < v0.size(); ++i) v0[sim.particles().id[i]] = sim.particles().velocity[i];
     for (int s = 0; s < 300; ++s) sim.step();
     const Vec<D> p1 = engine::fluid_momentum(sim.particles());
     // Each pair force is antisymmetric bit for bit (x_ji = −x_ij exactly, the rest symmetric), so
     // only the summation order rounds: ~1e-16 per step, 300 steps, a few hundred terms.
     CHECK((p1 - p0).norm() < 1e-11 * scale);
-    CHECK(sim.steps() == 300);
+    // The forces that cancel did act: the particles' momenta changed by far more than their sum.
+    double changed = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) changed += p.mass[i] * (p.velocity[i] - v0[p.id[i]]).norm();
+    CHECK(changed > 1e-3 * scale);
   }
 }
 
 TEST_CASE_TEMPLATE("cohesion through rho~ equals the cancelled form 2k sum m grad W~", V, Vec<2>, Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
-  auto cancelled = stirred_drop<D>({{"relax_time", "0"}});
-  auto general = stirred_drop<D>({{"relax_time", "0"}, {"cohesion_form", "general"}});
+  auto cancelled = stirred_drop<D>();
+  auto general = stirred_drop<D>({{"cohesion_form", "general"}});
   cancelled.step();
   general.step();
   const auto& a = cancelled.derivatives().cohesion_acceleration;
@@ -77,7 +83,6 @@ std::vector<std::string> graph_of(const std::string& scene, const test::Override
 }  // namespace
 
 TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs") {
-  const test::Overrides fast{{"relax_time", "0"}};
   // Kick-drift-kick drifts the density in `density_update` (no separate continuity rate).
   const std::vector<std::string> kdk_core{"accelerations", "density_update", "equation_of_state", "fluid_forces",
                                           "kdk_close", "kdk_open", "neighbours", "time_step"};
@@ -86,26 +91,26 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     return sorted(v);
   };
   // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
-  CHECK(graph_of<2>("still-drop", fast) == with(kdk_core, {"cohesion"}));
+  CHECK(graph_of<2>("still-drop", {}) == with(kdk_core, {"cohesion"}));
   // Without surface tension there is no cohesion stage either.
-  CHECK(graph_of<3>("still-drop", {{"relax_time", "0"}, {"sigma", "0"}}) == sorted(kdk_core));
+  CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == sorted(kdk_core));
   // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
-  CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"tension_diagnostics", "true"}}) ==
+  CHECK(graph_of<2>("still-drop", {{"tension_diagnostics", "true"}}) ==
         with(kdk_core, {"cohesion", "tension_density"}));
   // On a wall under gravity: wall and gravity stages; adhesion only when switched on.
-  CHECK(graph_of<2>("drop-on-wall", fast) == with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
-  CHECK(graph_of<3>("drop-on-wall", {{"relax_time", "0"}, {"adhesion", "0.5"}}) ==
+  CHECK(graph_of<2>("drop-on-wall", {}) == with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<3>("drop-on-wall", {{"adhesion", "0.5"}}) ==
         with(kdk_core, {"adhesion", "cohesion", "gravity", "wall_forces"}));
-  CHECK(graph_of<2>("drop-on-wall", {{"relax_time", "0"}, {"gravity", "0"}}) ==
+  CHECK(graph_of<2>("drop-on-wall", {{"gravity", "0"}}) ==
         with(kdk_core, {"cohesion", "wall_forces"}));
   // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
-  const test::Overrides laplace{{"relax_time", "0"}, {"dx", "0.08e-3"}};
+  const test::Overrides laplace{{"dx", "0.08e-3"}};
   CHECK(graph_of<2>("laplace", laplace) == with(kdk_core, {"cohesion", "tension_density"}));
   auto damped = laplace;
   damped.emplace_back("damping_rate", "2500");
   CHECK(graph_of<2>("laplace", damped) == with(kdk_core, {"cohesion", "damping", "tension_density"}));
   // The Verlet graph has one update stage and no density drift stage.
-  CHECK(graph_of<2>("still-drop", {{"relax_time", "0"}, {"integrator", "verlet"}}) ==
+  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
         sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
                 "time_step", "verlet_update"}));
 }
@@ -114,7 +119,7 @@ TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, V
   constexpr int D = V::RowsAtCompileTime;
   auto run = [](int threads, const char* integrator) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-    auto setup = test::build_scene<D>("drop-on-wall", {{"integrator", integrator}, {"adhesion", "0.3"},
+    auto setup = test::relaxed_scene<D>("drop-on-wall", {{"integrator", integrator}, {"adhesion", "0.3"},
                                                         {"tension_diagnostics", "true"}});
     engine::Simulation<D> sim(std::move(setup.particles), setup.model);
     for (int s = 0; s < 150; ++s) sim.step();

@@ -16,7 +16,7 @@ using engine::Vec;
 // so pressure and cohesion are all the forces there are.
 TEST_CASE_TEMPLATE("virial pressure: D Σ V_i P_i equals Σ m_i (|v_i|² + x_i · a_i) of the step", V, Vec<2>, Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
-  auto setup = test::build_scene<D>("still-drop", {{"relax_time", "0"}});
+  auto setup = test::build_scene<D>("still-drop");
   const Vec<D> u = Vec<D>::Constant(0.3);  // m/s, a kinetic pressure ρu² of some 100 Pa
   for (auto& v : setup.particles.velocity) v = u;
   setup.particles.velocity_previous = setup.particles.velocity;

@@ -1,5 +1,6 @@
 #pragma once
-// Test helpers: a named scene built with parameter overrides, without the CLI.
+// Test helpers: a named scene built with parameter overrides, without the CLI (building runs no
+// simulation; relaxed_scene relaxes its drops as the runner does).
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,14 @@ scenarios::SceneSetup<D> build_scene(const std::string& name, const Overrides& o
   for (const auto& [k, v] : overrides) params.set(k, v);
   if constexpr (D == 2) return scene->build2(params);
   else return scene->build3(params);
+}
+
+// The scene as a run starts it: built, then its drops relaxed (what the runner does first).
+template <int D>
+scenarios::SceneSetup<D> relaxed_scene(const std::string& name, const Overrides& overrides = {}) {
+  auto setup = build_scene<D>(name, overrides);
+  scenarios::relax_drops<D>(setup.particles, setup.relaxations);
+  return setup;
 }
 
 template <int D>

@@ -92,7 +92,7 @@ TEST_CASE("bad input: an existing output folder is kept unless --force") {
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("output folder " + out.string() + " exists") != std::string::npos);
   CHECK(std::filesystem::exists(out / "precious.txt"));
-  const auto forced = sphdrop("run still-drop --dim 2 --quiet --set t_end=1e-5 --set relax_time=0 --force --out " + out.string());
+  const auto forced = sphdrop("run still-drop --dim 2 --quiet --set t_end=1e-5 --force --out " + out.string());
   CHECK(forced.exit_code == 0);
   CHECK_FALSE(std::filesystem::exists(out / "precious.txt"));
   CHECK(std::filesystem::exists(out / "summary.json"));

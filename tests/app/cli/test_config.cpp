@@ -1,4 +1,4 @@
-// Configuration (app/cli/commands.cpp, scenarios/runner.cpp): a run's params.toml holds every
+// Configuration (app/cli/commands.cpp, scenarios/run/params_file.cpp): a run's params.toml holds every
 // parameter as used, so `sphdrop run SCENE --config OUT/params.toml` repeats it to the same
 // checksum; --set overrides the file.
 #include <doctest/doctest.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Checkpoints (scenarios/runner.cpp): a run killed with SIGKILL mid-way and resumed with
+# Checkpoints (scenarios/run/checkpoint.cpp, scenarios/writers/checkpoint_writer.hpp): a run killed with SIGKILL mid-way and resumed with
 # `sphdrop run --resume DIR` ends with the same checksum and the same phi.csv as an uninterrupted
 # run; SIGINT stops a run at the end of a step with a checkpoint and a non-zero exit, and it too
 # resumes to the same end.  usage: test_checkpoint.sh SPHDROP_BINARY
@@ -38,7 +38,8 @@ cmp -s "$tmp/full/phi.csv" "$tmp/killed/phi.csv" || { echo "SIGKILL + resume: ph
 
 code=$(interrupt INT "$tmp/interrupted")
 [[ $code -eq 1 ]] || { echo "SIGINT: expected exit 1, got $code"; exit 1; }
-grep -q '"interrupted"' "$tmp/interrupted/summary.json" || { echo "SIGINT: the summary does not say so"; exit 1; }
+/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['interrupted']; sys.exit('resume with: sphdrop run --resume' not in s)" \
+  "$tmp/interrupted/summary.json" || { echo "SIGINT: the summary does not say how to resume"; exit 1; }
 "$sphdrop" run --resume "$tmp/interrupted" --quiet 2>/dev/null
 [[ $(checksum "$tmp/interrupted") == "$expected" ]] || { echo "SIGINT + resume: checksum differs"; exit 1; }
 

@@ -19,7 +19,7 @@ def main(binary):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run")
         subprocess.run([binary, "run", "still-drop", "--dim", "3", "--quiet", "--out", out,
-                        "--set", "t_end=2e-4", "--set", "frame_every=1e-4", "--set", "relax_time=0",
+                        "--set", "t_end=2e-4", "--set", "frame_every=1e-4",
                         "--set", "tension_diagnostics=true"], check=True)
         particles = json.load(open(os.path.join(out, "summary.json")))["particles"]
         pvd = ET.parse(os.path.join(out, "frames", "frames.pvd")).getroot()

@@ -10,7 +10,7 @@ using sph::test::sphdrop;
 
 TEST_CASE("guard: a NaN names the stage, the step and the particle (exit 3)") {
   const auto out = sph::test::scratch_folder("nan");
-  const auto r = sphdrop("run still-drop --dim 2 --quiet --set relax_time=0 --set fault_nan_step=5 --out " + out.string());
+  const auto r = sphdrop("run still-drop --dim 2 --quiet --set fault_nan_step=5 --out " + out.string());
   CHECK(r.exit_code == 3);
   // Particle 0's velocity is poisoned before step 5; the drift of that step moves it to NaN.
   CHECK(r.err.find("non-finite position after stage kdk_open at step 5") != std::string::npos);
@@ -22,7 +22,7 @@ TEST_CASE("guard: a NaN names the stage, the step and the particle (exit 3)") {
 TEST_CASE("guard: a particle leaving the domain stops the run when the scene says stop (exit 3)") {
   const auto out = sph::test::scratch_folder("escape");
   // A 20 m/s impact splashes particles sideways out of the domain within a fraction of a ms.
-  const auto r = sphdrop("run impact --dim 2 --quiet --set dx=0.16e-3 --set v0=20 --set relax_time=0 "
+  const auto r = sphdrop("run impact --dim 2 --quiet --set dx=0.16e-3 --set v0=20 "
                          "--set escape=stop --set frame_every=0 --out " + out.string());
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("a particle left the domain in stage kdk_open at step") != std::string::npos);
@@ -32,19 +32,23 @@ TEST_CASE("guard: a particle leaving the domain stops the run when the scene say
 
 TEST_CASE("guard: with escape=remove the same splash is followed, and the escaped particles counted") {
   const auto out = sph::test::scratch_folder("remove");
-  const auto r = sphdrop("run impact --dim 2 --quiet --set dx=0.16e-3 --set v0=20 --set relax_time=0 "
+  const auto r = sphdrop("run impact --dim 2 --quiet --set dx=0.16e-3 --set v0=20 "
                          "--set escape=remove --set frame_every=0 --set t_end=2e-3 --out " + out.string());
   CHECK(r.exit_code == 0);
   std::ifstream in(out / "summary.json");
-  const std::string summary(std::istreambuf_iterator<char>(in), {});
-  CHECK(summary.find("\"removed_particles\": 0,") == std::string::npos);
+  const auto summary = nlohmann::json::parse(in);
+  // Some particles escaped, and the run ends with exactly the others.
+  const auto removed = summary["removed_particles"].get<std::size_t>();
+  CHECK(removed > 0);
+  CHECK(summary["particles"].get<std::size_t>() + removed ==
+        summary["fluid_particles"].get<std::size_t>() + summary["wall_particles"].get<std::size_t>());
   std::filesystem::remove_all(out);
 }
 
 TEST_CASE("guard: a time step below its floor stops the run and names the limiting criterion (exit 3)") {
   const auto out = sph::test::scratch_folder("dt");
   // A floor of 1 × the acoustic step at rest: as soon as anything moves, Δt falls below it.
-  const auto r = sphdrop("run still-drop --dim 2 --quiet --set relax_time=0 --set dt_floor=1 --out " + out.string());
+  const auto r = sphdrop("run still-drop --dim 2 --quiet --set dt_floor=1 --out " + out.string());
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("the time step collapsed at step") != std::string::npos);
   CHECK(r.err.find("limited by the acoustic criterion") != std::string::npos);

@@ -18,7 +18,7 @@ namespace {
 // potential flow v = A (x, −y), |v|max = A R = 0.046 m/s: a deformation of about 5% of R. Its
 // Rayleigh period is 2π/√(6σ/(ρR³)) = 3.4 ms.
 engine::Simulation<2> oscillating_drop(const char* integrator, const char* cfl) {
-  auto setup = test::build_scene<2>("still-drop", {{"nu", "0"}, {"integrator", integrator}, {"cfl", cfl}});
+  auto setup = test::relaxed_scene<2>("still-drop", {{"nu", "0"}, {"integrator", integrator}, {"cfl", cfl}});
   const double A = 93.0;  // 1/s
   for (std::size_t i = 0; i < setup.particles.size(); ++i) {
     const auto& x = setup.particles.position[i];
@@ -64,7 +64,7 @@ struct Slide {
 };
 // A 2D drop sliding at 0.2 m/s along a wall of viscosity ν' for 0.1 ms (dt = 0: adaptive).
 Slide slide(const char* drag, const char* nu_wall, double dt) {
-  auto setup = test::build_scene<2>("drop-on-wall", {{"wall_drag", drag}, {"nu_wall", nu_wall},
+  auto setup = test::relaxed_scene<2>("drop-on-wall", {{"wall_drag", drag}, {"nu_wall", nu_wall},
                                                       {"dt", fmt::format("{:.6e}", dt)}, {"gravity", "0"}});
   for (std::size_t i = 0; i < setup.particles.size(); ++i)
     if (setup.particles.kind[i] == engine::Kind::Fluid)

@@ -10,7 +10,7 @@ using namespace sph;
 TEST_CASE_TEMPLATE("drop-on-wall: no fluid particle crosses the wall and the drop settles", V, engine::Vec<2>,
                    engine::Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
-  auto setup = test::build_scene<D>("drop-on-wall");
+  auto setup = test::relaxed_scene<D>("drop-on-wall");
   const double dx = setup.model.dx;
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   scenarios::DropProbe<D> probe(-0.5 * dx);  // the wall's top layer is half a spacing below z = 0

@@ -16,7 +16,7 @@ std::pair<double, double> clumping(const std::string& kernel, const std::string&
   auto setup = test::build_scene<2>("lattice", {{"kernel", kernel}, {"strain", strain}, {"h_over_dx", h_over_dx},
                                                 {"d0", "3e-3"}, {"t_end", "1e-3"}});
   engine::Simulation<2> sim(std::move(setup.particles), setup.model);
-  auto& probe = *setup.probes.front();
+  auto& probe = *setup.analyzers.front();
   for (int k = 0; k <= 20; ++k) {
     test::run_until(sim, k * 0.05e-3);
     probe.sample(sim);

@@ -11,7 +11,7 @@ using namespace sph;
 
 TEST_CASE_TEMPLATE("still-drop stays at rest, centred and round", V, engine::Vec<2>, engine::Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
-  auto setup = test::build_scene<D>("still-drop", {{"t_end", "2e-3"}});
+  auto setup = test::relaxed_scene<D>("still-drop", {{"t_end", "2e-3"}});
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   scenarios::DropProbe<D> probe;
   probe.sample(sim);
