@@ -28,6 +28,7 @@ engine::Particles<D> relax_drop(const engine::Particles<D>& drop, engine::Model 
   model.gravity = 0.0;
   model.damping_rate = 5.0 / duration;
   model.fixed_dt = 0.0;
+  model.dt_floor = 0.0;  // the floor guards the run; a damped relaxation from rest may step below it
   model.escape = engine::EscapePolicy::Stop;
   engine::Simulation<D> sim(at_rest, model);
   while (sim.time() < duration) sim.step();

@@ -37,11 +37,13 @@ TEST_CASE("guard: with escape=remove the same splash is followed, and the escape
   CHECK(r.exit_code == 0);
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
-  // Some particles escaped, and the run ends with exactly the others.
+  // Some fluid particles escaped, not all; they stay in the arrays as removed particles, so the
+  // run's particle count is still the scene's.
   const auto removed = summary["removed_particles"].get<std::size_t>();
+  const auto fluid = summary["fluid_particles"].get<std::size_t>();
   CHECK(removed > 0);
-  CHECK(summary["particles"].get<std::size_t>() + removed ==
-        summary["fluid_particles"].get<std::size_t>() + summary["wall_particles"].get<std::size_t>());
+  CHECK(removed < fluid);
+  CHECK(summary["particles"].get<std::size_t>() == fluid + summary["wall_particles"].get<std::size_t>());
   std::filesystem::remove_all(out);
 }
 
