@@ -25,9 +25,9 @@ void particle_shift(IndexRange range, const NeighbourList& list, const Kernel& W
   gather_pairs<ShiftSums<D>, D>(
       range, list, Segment::Near, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](ShiftSums<D>& s, std::size_t, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double r = std::sqrt(r2), w = W.W(r), volume = mass[j] / density[j];
+        const double w = W.W(std::sqrt(r2)), volume = mass[j] / density[j];
         const double f = w / shift.reference_W, f2 = f * f;
-        const Vec<D> grad = (volume * W.dW(r) / std::max(r, 1e-9 * W.h)) * xij;
+        const Vec<D> grad = (volume * gradient_factor(W, r2)) * xij;
         s.concentration += volume * w;
         s.gradient += grad;
         s.anti_clumping += (1.0 + clumping_weight * f2 * f2) * grad;

@@ -1,5 +1,7 @@
 #include "metrics.hpp"
 
+#include "engine/diagnostics.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -29,8 +31,7 @@ template <int D>
 nlohmann::json final_state_json(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
   const auto& list = sim.neighbours();
-  const double half_dx2 = 0.25 * sim.model().dx * sim.model().dx;
-  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0, fluid = 0, clumped = 0;
+  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
     density_error = std::max(density_error, std::abs(p.density[i] / sim.model().rho0 - 1.0));
@@ -38,11 +39,10 @@ nlohmann::json final_state_json(const engine::Simulation<D>& sim) {
     double nearest2 = std::numeric_limits<double>::infinity();
     for (auto j : list.of(i, engine::Segment::FluidNear)) nearest2 = std::min(nearest2, (p.position[i] - p.position[j]).squaredNorm());
     closest2 = std::min(closest2, nearest2);
-    fluid += 1, clumped += nearest2 < half_dx2;
   }
   return {{"max_density_error", density_error},
           {"min_pair_distance_over_dx", std::isfinite(closest2) ? nlohmann::json(std::sqrt(closest2) / sim.model().dx) : nlohmann::json(nullptr)},
-          {"clumped_fraction", fluid > 0 ? clumped / fluid : 0.0},
+          {"clumped_fraction", engine::clumped_fraction(sim)},  // the impact probe's measure too
           {"max_speed_m_per_s", std::sqrt(speed2)}};
 }
 
