@@ -11,14 +11,24 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Portable by default so that pinned regression checksums hold on any x86-64 machine; the
-# contraction of a*b+c into FMA is off so that a native build gives the same numbers.
-option(SPHDROP_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+# Native by default, as GROMACS and LAMMPS build: configure detects the host's SIMD level and
+# compiles for it; SPHDROP_PORTABLE=ON builds for baseline x86-64 (SSE2) for packagers. The
+# numbers do not depend on the choice: the pair loops run a fixed 8-lane batch whatever the
+# register width (kernels/simd.hpp), and the contraction of a*b+c into FMA is off.
+option(SPHDROP_PORTABLE "Build for baseline x86-64 instead of this machine's CPU" OFF)
 # -fno-math-errno: sqrt never sets errno here, and without the errno path it inlines as one
 # instruction (results are unchanged).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
-if(SPHDROP_NATIVE)
-  add_compile_options(-march=native)
+# GCC 12 reports a false -Wrestrict in std::string's inlined copy once AVX is on (GCC bug 105329).
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(NOT SPHDROP_PORTABLE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPHDROP_HAS_MARCH_NATIVE)
+  if(SPHDROP_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  else()
+    message(WARNING "the compiler does not take -march=native: building portable")
+  endif()
 endif()
 
 find_package(TBB REQUIRED)

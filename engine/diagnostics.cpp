@@ -74,22 +74,19 @@ double velocity_noise(const Simulation<D>& sim) {
   const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
   const std::span<const Vec<D>> x(p.position);
   auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
-  struct WeightedSum {
-    double weight = 0.0;
-    Vec<D> momentum = Vec<D>::Zero();  // Σ_j m_j W_ij v_j
-  };
   return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
     double noise = 0.0;
-    gather_pairs<WeightedSum, D>(
+    gather_pairs<D>(  // Σ_j m_j W_ij and Σ_j m_j W_ij v_j
         range, sim.neighbours(), Segment::FluidNear, W.support(), x, fluid,
-        [&](WeightedSum& s, std::size_t, std::uint32_t j, const Vec<D>&, double r2) {
-          const double w = p.mass[j] * W.W(std::sqrt(r2));
-          s.weight += w, s.momentum += w * p.velocity[j];
+        [&](const Pairs<D>& pairs) {
+          const Batch w = pairs.gather(p.mass) * W.W(pairs.r);
+          return std::tuple{w, w * pairs.gather(std::span<const Vec<D>>(p.velocity))};
         },
-        [&](std::size_t i, const WeightedSum& s) {
+        [&](std::size_t i, const std::tuple<double, Vec<D>>& sums) {
           if (!fluid(i)) return;
+          const auto& [weight, momentum] = sums;
           const double self = p.mass[i] * W.W(0.0);  // i is part of its own neighbourhood mean
-          const Vec<D> mean = (s.momentum + self * p.velocity[i]) / (s.weight + self);
+          const Vec<D> mean = (momentum + self * p.velocity[i]) / (weight + self);
           noise += 0.5 * p.mass[i] * (p.velocity[i] - mean).squaredNorm();
         });
     return noise;
@@ -103,10 +100,10 @@ double clumped_fraction(const Simulation<D>& sim) {
   auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
   const double clumped = reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
     double count = 0.0;
-    gather_pairs<bool, D>(
+    gather_pairs<D>(  // the number of partners closer than dx/2
         range, sim.neighbours(), Segment::FluidNear, half_dx, std::span<const Vec<D>>(p.position), fluid,
-        [](bool& close, std::size_t, std::uint32_t, const Vec<D>&, double) { close = true; },
-        [&](std::size_t i, bool close) { count += fluid(i) && close; });
+        [](const Pairs<D>&) { return Batch(1.0); },
+        [&](std::size_t i, double close) { count += fluid(i) && close > 0; });
     return count;
   }, [](double a, double b) { return a + b; });
   const double fluid_count = sum_over<D>(p.size(), [&](std::size_t i) { return fluid(i) ? 1.0 : 0.0; });

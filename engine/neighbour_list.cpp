@@ -34,7 +34,9 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       row.begin = row.fluid_begin = row.wide_begin = row.end = blk.index.size();
       if (kind[i] == Kind::Removed) continue;
       found.clear();
-      search.neighbours(i, query_radius, found);
+      // A wall row holds narrow partners only: its query need not reach the wide radius (in 3D
+      // at h/dx = 2 that is a fifth of the volume, and the wall has most of the particles).
+      search.neighbours(i, kind[i] == Kind::Fluid ? query_radius : narrow_radius, found);
       if (kind[i] == Kind::Fluid)
         for (const auto& [j, d2] : found)
           if (kind[j] == Kind::Wall && d2 < narrow2) blk.index.push_back(j);

@@ -1,58 +1,115 @@
 #pragma once
 // The one neighbour loop every pairwise stage runs on. It gathers into particle i only (no
-// atomics, no write to j), in the fixed order of i's neighbour-list segment, so the result does
-// not depend on how the range was split between threads.
+// atomics, no write to j), so the result does not depend on how the range was split between
+// threads. It takes i's neighbour-list segment in batches of 8 (kernels/simd.hpp): x_j gathered,
+// r² and the support test lane by lane, |x_ij| and 1/|x_ij| from one Newton reciprocal square
+// root (no sqrt, no division), and the term evaluated once for the whole batch. Lane l
+// sums the entries l, l+8, l+16, … and the lanes are added in a fixed order at the end, so the sum
+// is the same on every instruction set and thread count.
 //
-// A pair term is a small callable (acc, i, j, x_ij, r²) -> void that adds one pair's
-// contribution to the accumulator; it holds no loop. A term that also takes the list entry's
-// index (acc, i, j, x_ij, r², entry) can keep per-pair state. `finish(i, acc)` stores the result.
+// A pair term is a small callable (const Pairs<D>&) -> contribution, written for batches: it
+// reads j's fields through `p.gather`, holds no loop, and returns its contribution to i (a Batch,
+// a BatchVec<D> or a std::tuple of them). Lanes outside the support are masked out here, not in
+// the term. `finish(i, sum)` stores the result (a double, a Vec<D> or a tuple of them).
+#include <algorithm>
+#include <cstddef>
 #include <span>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 
+#include "batch_vec.hpp"
 #include "neighbour_list.hpp"
 
 namespace sph::engine {
 
-// A zero accumulator: Eigen vectors are not zeroed by value-initialisation.
-template <class T>
-inline T zero_of() {
-  if constexpr (requires { T::Zero(); }) return T::Zero();
-  else return T{};
+// One batch of i's neighbours.
+template <int D>
+struct Pairs {
+  std::size_t i = 0;
+  std::size_t entry = 0;  // the list entry of lane 0; lane l is entry + l
+  std::array<std::uint32_t, batch_lanes> j{};  // lanes past the segment's end repeat its last entry
+  BatchVec<D> xij;  // x_i − x_j
+  Batch r2;         // |x_ij|²
+  Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
+  BatchMask inside;  // lanes holding a pair within the support
+
+  Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
+  BatchVec<D> gather(std::span<const Vec<D>> field) const {
+    BatchVec<D> v;
+    for (int d = 0; d < D; ++d) v[d] = kernels::gather(field.data()->data() + d, j.data(), D);
+    return v;
+  }
+  // Per-pair state, one value per list entry: read and written for the lanes inside only.
+  Batch load(std::span<const double> per_entry) const {
+    Batch v(0.0);
+    stdx::where(inside, v).copy_from(per_entry.data() + entry, stdx::element_aligned);
+    return v;
+  }
+  void store(std::span<double> per_entry, const Batch& v) const {
+    stdx::where(inside, v).copy_to(per_entry.data() + entry, stdx::element_aligned);
+  }
+};
+
+// acc += c in the lanes of `mask`.
+inline void accumulate(Batch& acc, const BatchMask& mask, const Batch& c) { stdx::where(mask, acc) += c; }
+template <int D>
+inline void accumulate(BatchVec<D>& acc, const BatchMask& mask, const BatchVec<D>& c) {
+  for (int d = 0; d < D; ++d) accumulate(acc[d], mask, c[d]);
+}
+template <class... Parts>
+inline void accumulate(std::tuple<Parts...>& acc, const BatchMask& mask, const std::tuple<Parts...>& c) {
+  [&]<std::size_t... n>(std::index_sequence<n...>) {
+    (accumulate(std::get<n>(acc), mask, std::get<n>(c)), ...);
+  }(std::index_sequence_for<Parts...>{});
+}
+template <class... Parts>
+inline auto lane_sum(const std::tuple<Parts...>& acc) {
+  return std::apply([](const auto&... part) { return std::tuple{lane_sum(part)...}; }, acc);
 }
 
-template <class Accumulator, int D, class Active, class Term, class Finish>
-inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment,
-                         double support, std::span<const Vec<D>> x, Active&& active, Term&& term,
-                         Finish&& finish) {
-  const double support2 = support * support;
+// flatten: the term and the SIMD library's helpers are inlined into the loop, so a batch stays in
+// registers.
+template <int D, class Active, class Term, class Finish>
+[[gnu::flatten]] inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment,
+                                          double support, std::span<const Vec<D>> x, Active&& active, Term&& term,
+                                          Finish&& finish) {
+  using Contribution = std::invoke_result_t<Term&, const Pairs<D>&>;
+  const double support2 = support * support, floor2 = 1e-18 * support2;
+  const Batch lane([](auto l) { return static_cast<double>(l); });
   for (std::size_t i = range.begin; i < range.end; ++i) {
-    Accumulator acc = zero_of<Accumulator>();
+    Contribution acc{};
     if (active(i)) {
-      const Vec<D> xi = x[i];
+      const BatchVec<D> xi(x[i]);
       const auto neighbours = list.of(i, segment);
       const std::size_t first = static_cast<std::size_t>(neighbours.data() - list.index.data());
-      for (std::size_t k = 0; k < neighbours.size(); ++k) {
-        const std::uint32_t j = neighbours[k];
-        const Vec<D> xij = xi - x[j];
-        const double r2 = xij.squaredNorm();
-        if (r2 >= support2) continue;
-        if constexpr (std::is_invocable_v<Term&, Accumulator&, std::size_t, std::uint32_t, const Vec<D>&, double,
-                                          std::size_t>)
-          term(acc, i, j, xij, r2, first + k);
+      for (std::size_t k = 0; k < neighbours.size(); k += batch_lanes) {
+        Pairs<D> p;  // one batch's lifetime, so that it can live in registers
+        p.i = i;
+        const std::size_t count = std::min<std::size_t>(batch_lanes, neighbours.size() - k);
+        if (count == batch_lanes)
+          std::copy_n(neighbours.data() + k, batch_lanes, p.j.data());
         else
-          term(acc, i, j, xij, r2);
+          for (std::size_t l = 0; l < batch_lanes; ++l) p.j[l] = neighbours[k + std::min(l, count - 1)];
+        p.entry = first + k;
+        p.xij = xi - p.gather(x);
+        p.r2 = p.xij.squaredNorm();
+        p.inside = lane < static_cast<double>(count) && p.r2 < support2;
+        if (stdx::none_of(p.inside)) continue;
+        p.inverse_r = kernels::reciprocal_sqrt(kernels::larger(p.r2, Batch(floor2)));
+        p.r = kernels::larger(p.r2, Batch(floor2)) * p.inverse_r;
+        accumulate(acc, p.inside, term(std::as_const(p)));
       }
     }
-    finish(i, acc);
+    finish(i, lane_sum(acc));
   }
 }
 
 // dW(r)/r, the factor that turns x_ij into ∇_i W_ij. Coincident particles (r = 0, x_ij = 0)
-// get a finite factor times a zero vector, hence no force, instead of 0/0.
-template <class Kernel>
-inline double gradient_factor(const Kernel& W, double r2) {
-  const double r = std::sqrt(r2);
-  return W.dW(r) / std::max(r, 1e-9 * W.h);
+// get a finite factor (r is floored) times a zero vector, hence no force, instead of 0/0.
+template <class Kernel, int D>
+inline Batch gradient_factor(const Kernel& W, const Pairs<D>& p) {
+  return W.dW(p.r) * p.inverse_r;
 }
 
 inline constexpr auto every_particle = [](std::size_t) { return true; };

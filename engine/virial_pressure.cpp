@@ -19,17 +19,19 @@ void virial_pressure(const Simulation<D>& sim, std::span<double> out) {
   // Both sums accumulate Σ_j (coefficient of x_ij in F_ij / m_i) r², the pair virial over m_i.
   kernels::with_kernel<D>(m.pressure_kernel, m.h, [&](auto W) {
     for_blocks(p.size(), [&](IndexRange range) {
-      gather_pairs<double, D>(
+      gather_pairs<D>(
           range, list, Segment::FluidNear, W.support(), x, fluid,
-          [&](double& s, std::size_t i, std::uint32_t j, const Vec<D>&, double r2) {
-            s += pressure_term(p.mass[j], p_over_rho2[i], p_over_rho2[j], gradient_factor(W, r2)) * r2;
+          [&](const Pairs<D>& pairs) {
+            return pressure_term(pairs.gather(p.mass), p_over_rho2[pairs.i], pairs.gather(p_over_rho2),
+                                 gradient_factor(W, pairs)) * pairs.r2;
           },
           [&](std::size_t i, double s) { out[i] = s; });
       if (m.cohesion)
-        gather_pairs<double, D>(
+        gather_pairs<D>(
             range, list, Segment::FluidWide, W_tension.support(), x, fluid,
-            [&](double& s, std::size_t, std::uint32_t j, const Vec<D>&, double r2) {
-              s += cohesion_term(p.mass[j], m.cohesion_k, gradient_factor(W_tension, r2)) * r2;
+            [&](const Pairs<D>& pairs) {
+              return cohesion_term(pairs.gather(p.mass), m.cohesion_k, gradient_factor(W_tension, pairs)) *
+                     pairs.r2;
             },
             [&](std::size_t i, double s) { out[i] += s; });
       for (std::size_t i = range.begin; i < range.end; ++i)

@@ -26,16 +26,19 @@ struct CubicSpline {
 
   double support() const { return support_factor * h; }
 
-  double W(double r) const {
-    const double R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
+  template <class T>
+  T W(T r) const {
+    const T R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
     return alpha * (1.0 / 6.0) * (a * a * a - 4.0 * b * b * b);
   }
-  double dW(double r) const {
-    const double R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
+  template <class T>
+  T dW(T r) const {
+    const T R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
     return -alpha * inv_h * 0.5 * (a * a - 4.0 * b * b);
   }
-  double d2W(double r) const {
-    const double R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
+  template <class T>
+  T d2W(T r) const {
+    const T R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
     return alpha * inv_h * inv_h * (a - 4.0 * b);
   }
 };

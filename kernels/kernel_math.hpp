@@ -2,6 +2,8 @@
 // Small helpers shared by the kernels: π and the per-dimension normalisation pattern.
 #include <numbers>
 
+#include "simd.hpp"
+
 namespace sph::kernels {
 
 inline constexpr double pi = std::numbers::pi;
@@ -15,7 +17,8 @@ constexpr double power_of_h(double h) {
   else return h * h * h;
 }
 
-// max(x, 0): a truncated power basis without a branch (compiles to maxsd).
+// max(x, 0): a truncated power basis without a branch (compiles to maxsd; the batch form is in
+// simd.hpp).
 constexpr double positive_part(double x) { return x > 0.0 ? x : 0.0; }
 
 }  // namespace sph::kernels

@@ -29,17 +29,20 @@ struct QuinticMod {
   double support() const { return support_factor * h; }
 
   // t = (2 − R)_+ makes every expression vanish outside the support without a branch.
-  double W(double r) const {
-    const double R = r * inv_h, t = positive_part(2.0 - R);
-    const double t2 = t * t;
+  template <class T>
+  T W(T r) const {
+    const T R = r * inv_h, t = positive_part(2.0 - R);
+    const T t2 = t * t;
     return alpha * (1.0 / 64.0) * t2 * t2 * (3.0 * R + 4.0);
   }
-  double dW(double r) const {  // dW/dr
-    const double R = r * inv_h, t = positive_part(2.0 - R);
+  template <class T>
+  T dW(T r) const {  // dW/dr
+    const T R = r * inv_h, t = positive_part(2.0 - R);
     return -alpha * inv_h * (5.0 / 64.0) * t * t * t * (3.0 * R + 2.0);
   }
-  double d2W(double r) const {  // d²W/dr²
-    const double R = r * inv_h, t = positive_part(2.0 - R);
+  template <class T>
+  T d2W(T r) const {  // d²W/dr²
+    const T R = r * inv_h, t = positive_part(2.0 - R);
     return alpha * inv_h * inv_h * (15.0 / 16.0) * R * t * t;
   }
 };

@@ -24,21 +24,24 @@ struct QuinticSpline {
 
   double support() const { return support_factor * h; }
 
-  double W(double r) const {
-    const double R = r * inv_h;
-    const double a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
-    const double a2 = a * a, b2 = b * b, c2 = c * c;
+  template <class T>
+  T W(T r) const {
+    const T R = r * inv_h;
+    const T a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
+    const T a2 = a * a, b2 = b * b, c2 = c * c;
     return alpha * (a2 * a2 * a - 6.0 * b2 * b2 * b + 15.0 * c2 * c2 * c);
   }
-  double dW(double r) const {
-    const double R = r * inv_h;
-    const double a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
-    const double a2 = a * a, b2 = b * b, c2 = c * c;
+  template <class T>
+  T dW(T r) const {
+    const T R = r * inv_h;
+    const T a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
+    const T a2 = a * a, b2 = b * b, c2 = c * c;
     return -5.0 * alpha * inv_h * (a2 * a2 - 6.0 * b2 * b2 + 15.0 * c2 * c2);
   }
-  double d2W(double r) const {
-    const double R = r * inv_h;
-    const double a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
+  template <class T>
+  T d2W(T r) const {
+    const T R = r * inv_h;
+    const T a = positive_part(3.0 - R), b = positive_part(2.0 - R), c = positive_part(1.0 - R);
     return 20.0 * alpha * inv_h * inv_h * (a * a * a - 6.0 * b * b * b + 15.0 * c * c * c);
   }
 };

@@ -26,17 +26,20 @@ struct WendlandC2 {
   double support() const { return support_factor * h; }
 
   // With t = (2 − R)_+: W = α t^4 (2R + 1)/16.
-  double W(double r) const {
-    const double R = r * inv_h, t = positive_part(2.0 - R);
-    const double t2 = t * t;
+  template <class T>
+  T W(T r) const {
+    const T R = r * inv_h, t = positive_part(2.0 - R);
+    const T t2 = t * t;
     return alpha * (1.0 / 16.0) * t2 * t2 * (2.0 * R + 1.0);
   }
-  double dW(double r) const {
-    const double R = r * inv_h, t = positive_part(2.0 - R);
+  template <class T>
+  T dW(T r) const {
+    const T R = r * inv_h, t = positive_part(2.0 - R);
     return -alpha * inv_h * (5.0 / 8.0) * R * t * t * t;
   }
-  double d2W(double r) const {
-    const double R = r * inv_h, t = positive_part(2.0 - R);
+  template <class T>
+  T d2W(T r) const {
+    const T R = r * inv_h, t = positive_part(2.0 - R);
     return alpha * inv_h * inv_h * (5.0 / 8.0) * t * t * (4.0 * R - 2.0);
   }
 };

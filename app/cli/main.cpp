@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "study_commands.hpp"
+#include "kernels/simd.hpp"
 #include "sphdrop_version.hpp"
 
 using namespace sph;
@@ -23,7 +24,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   app.fallthrough();  // --threads and --log-level may also follow the subcommand
   cli::CommonOptions common;
-  app.set_version_flag("--version", std::string("sphdrop ") + sph::version);
+  app.set_version_flag("--version", std::string("sphdrop ") + sph::version + " (SIMD: " +
+                                        sph::kernels::simd_instruction_set() + ", pair batches of " +
+                                        std::to_string(sph::kernels::batch_lanes) + ")");
   app.add_option("--log-level", common.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   // The last --threads wins: a Slurm array task appends its CPU count to a planned job line.

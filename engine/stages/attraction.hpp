@@ -10,12 +10,10 @@ template <int D, class Kernel>
 void attraction(IndexRange range, const NeighbourList& list, Segment partners, const Kernel& W,
                 double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
                 std::span<const double> mass, std::span<Vec<D>> acceleration) {
-  gather_pairs<Vec<D>, D>(
+  gather_pairs<D>(
       range, list, partners, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](Vec<D>& a, std::size_t, std::uint32_t j, const Vec<D>& xij, double r2) {
-        a += cohesion_term(mass[j], k, gradient_factor(W, r2)) * xij;
-      },
+      [&](const Pairs<D>& p) { return cohesion_term(p.gather(mass), k, gradient_factor(W, p)) * p.xij; },
       [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
 }
 

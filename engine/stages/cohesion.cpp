@@ -11,11 +11,12 @@ void stress_through_tension_kernel(IndexRange range, const NeighbourList& list,
                                    const kernels::CubicSpline<D>& W_tension, std::span<const Kind> kind,
                                    std::span<const Vec<D>> position, std::span<const double> mass,
                                    Stress&& stress, std::span<Vec<D>> acceleration) {
-  gather_pairs<Vec<D>, D>(
+  gather_pairs<D>(
       range, list, Segment::FluidWide, W_tension.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        a += pressure_term(mass[j], stress(i), stress(j), gradient_factor(W_tension, r2)) * xij;
+      [&](const Pairs<D>& p) {
+        const Batch stress_j([&](auto lane) { return stress(p.j[lane]); });
+        return pressure_term(p.gather(mass), stress(p.i), stress_j, gradient_factor(W_tension, p)) * p.xij;
       },
       [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
 }

@@ -11,10 +11,10 @@ template <int D, class Kernel>
 void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
                 std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                 std::span<const double> mass, std::span<double> density_rate) {
-  gather_pairs<double, D>(
+  gather_pairs<D>(
       range, list, Segment::Near, W.support(), position, every_particle,
-      [&](double& rate, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        rate += mass[j] * gradient_factor(W, r2) * (velocity[i] - velocity[j]).dot(xij);  // eq. 1
+      [&](const Pairs<D>& p) {  // eq. 1
+        return p.gather(mass) * gradient_factor(W, p) * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)).dot(p.xij);
       },
       [&](std::size_t i, double rate) { density_rate[i] = rate; });
 }
@@ -25,15 +25,15 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
                             std::span<const Kind> kind, std::span<const Vec<D>> position,
                             std::span<const Vec<D>> velocity, std::span<const double> mass,
                             std::span<double> pair_kernel, std::span<double> density) {
-  const double support2 = W.support() * W.support();
-  gather_pairs<double, D>(
+  gather_pairs<D>(
       range, list, Segment::Near, list_radius, position, every_particle,
-      [&](double& increment, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2, std::size_t entry) {
-        const double before =
-            cached ? pair_kernel[entry] : W.W((xij - dt * (velocity[i] - velocity[j])).norm());
-        const double after = r2 < support2 ? W.W(std::sqrt(r2)) : 0.0;  // skin entries: no sqrt
-        pair_kernel[entry] = after;
-        increment += mass[j] * (after - before);
+      [&](const Pairs<D>& p) {
+        const Batch before = cached ? p.load(pair_kernel)
+                                    : W.W(stdx::sqrt((p.xij - dt * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)))
+                                                         .squaredNorm()));
+        const Batch after = W.W(p.r);  // 0 for skin entries: W vanishes past its support
+        p.store(pair_kernel, after);
+        return p.gather(mass) * (after - before);
       },
       [&](std::size_t i, double increment) {
         if (kind[i] == Kind::Removed) return;

@@ -12,12 +12,14 @@ void density_diffusion(IndexRange range, const NeighbourList& list, const Kernel
                        std::span<const double> density, std::span<double> diffusion_rate) {
   const double scale = 2.0 * diffusion.delta * diffusion.h * diffusion.c0;
   const double hydrostatic = diffusion.rho0 * diffusion.gravity / (diffusion.c0 * diffusion.c0);  // kg/m⁴
-  gather_pairs<double, D>(
+  gather_pairs<D>(
       range, list, Segment::FluidNear, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](double& rate, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double dynamic_difference = density[j] - density[i] - hydrostatic * xij[D - 1];
-        rate -= mass[j] / density[j] * dynamic_difference * gradient_factor(W, r2) * r2 / (r2 + diffusion.eta2);
+      [&](const Pairs<D>& p) {
+        const Batch density_j = p.gather(density);
+        const Batch dynamic_difference = density_j - density[p.i] - hydrostatic * p.xij[D - 1];
+        return -(p.gather(mass) / density_j * dynamic_difference * gradient_factor(W, p) * p.r2 /
+                 (p.r2 + diffusion.eta2));
       },
       [&](std::size_t i, double rate) { diffusion_rate[i] = scale * rate; });
 }

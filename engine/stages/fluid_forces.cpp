@@ -14,23 +14,26 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
                   std::span<Vec<D>> acceleration) {
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
-  gather_pairs<Vec<D>, D>(
+  gather_pairs<D>(
       range, list, Segment::FluidNear, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](Vec<D>& a, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double F = gradient_factor(W, r2);
-        const Vec<D> vij = velocity[i] - velocity[j];
-        a += pressure_term(mass[j], pressure_over_density2[i], pressure_over_density2[j], F) * xij;
+      [&](const Pairs<D>& p) {
+        const std::size_t i = p.i;
+        const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+        const BatchVec<D> vij = BatchVec<D>(velocity[i]) - p.gather(velocity);
+        BatchVec<D> a =
+            pressure_term(mass_j, pressure_over_density2[i], p.gather(pressure_over_density2), F) * p.xij;
         if (stress.epsilon > 0) {
-          const double f = W.W(std::sqrt(r2)) / stress.reference_W, f2 = f * f;
-          a += pressure_term(mass[j], stress_scale * tension_over_density2[i] * f2 * f2,
-                             stress_scale * tension_over_density2[j] * f2 * f2, F) * xij;
+          const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
+          a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
+                             stress_scale * p.gather(tension_over_density2) * f2 * f2, F) * p.xij;
         }
         if (viscosity.alpha > 0)
-          a += artificial_viscosity_term(mass[j], viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(xij), r2,
-                                         density[i], density[j], viscosity.eta2, F) * xij;
+          a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
+                                         density[i], density_j, viscosity.eta2, F) * p.xij;
         else
-          a += morris_viscosity_term(mass[j], viscosity.nu, F, r2, density[i], density[j], viscosity.eta2) * vij;
+          a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density[i], density_j, viscosity.eta2) * vij;
+        return a;
       },
       [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
 }

@@ -9,12 +9,6 @@
 namespace sph::engine {
 
 namespace {
-template <int D>
-struct ShiftSums {
-  double concentration = 0.0;                 // Σ_j V_j W_ij
-  Vec<D> gradient = Vec<D>::Zero();           // ∇C_i = Σ_j V_j ∇_i W_ij
-  Vec<D> anti_clumping = Vec<D>::Zero();      // Σ_j [1 + R f⁴] V_j ∇_i W_ij
-};
 constexpr double clumping_weight = 0.2;  // R, Sun et al. (2017)
 }  // namespace
 
@@ -22,24 +16,25 @@ template <int D, class Kernel>
 void particle_shift(IndexRange range, const NeighbourList& list, const Kernel& W, const ParticleShift& shift, double dt,
                     std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                     std::span<const double> mass, std::span<const double> density, std::span<Vec<D>> displacement) {
-  gather_pairs<ShiftSums<D>, D>(
+  // The sums: C_i = Σ_j V_j W_ij (less i's own term), ∇C_i = Σ_j V_j ∇_i W_ij and the
+  // anti-clumping gradient Σ_j [1 + R f⁴] V_j ∇_i W_ij.
+  gather_pairs<D>(
       range, list, Segment::Near, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](ShiftSums<D>& s, std::size_t, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double w = W.W(std::sqrt(r2)), volume = mass[j] / density[j];
-        const double f = w / shift.reference_W, f2 = f * f;
-        const Vec<D> grad = (volume * gradient_factor(W, r2)) * xij;
-        s.concentration += volume * w;
-        s.gradient += grad;
-        s.anti_clumping += (1.0 + clumping_weight * f2 * f2) * grad;
+      [&](const Pairs<D>& p) {
+        const Batch w = W.W(p.r), volume = p.gather(mass) / p.gather(density);
+        const Batch f = w / shift.reference_W, f2 = f * f;
+        const BatchVec<D> grad = (volume * gradient_factor(W, p)) * p.xij;
+        return std::tuple{volume * w, grad, (1.0 + clumping_weight * f2 * f2) * grad};
       },
-      [&](std::size_t i, const ShiftSums<D>& s) {
+      [&](std::size_t i, const std::tuple<double, Vec<D>, Vec<D>>& sums) {
         displacement[i] = Vec<D>::Zero();
         if (kind[i] != Kind::Fluid) return;
-        const double concentration = s.concentration + mass[i] / density[i] * W.W(0.0);
+        const auto& [neighbour_concentration, gradient, anti_clumping] = sums;
+        const double concentration = neighbour_concentration + mass[i] / density[i] * W.W(0.0);
         if (concentration < shift.isolated) return;
-        Vec<D> d = -(shift.coefficient * W.h * velocity[i].norm() * dt) * s.anti_clumping;
-        if (concentration < shift.interior && s.gradient.squaredNorm() > 0) {
-          const Vec<D> n = s.gradient.normalized();
+        Vec<D> d = -(shift.coefficient * W.h * velocity[i].norm() * dt) * anti_clumping;
+        if (concentration < shift.interior && gradient.squaredNorm() > 0) {
+          const Vec<D> n = gradient.normalized();
           d -= d.dot(n) * n;
         }
         const double length = d.norm();

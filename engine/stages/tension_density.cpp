@@ -10,12 +10,10 @@ void tension_density(IndexRange range, const NeighbourList& list,
                      std::span<const Vec<D>> position, std::span<const double> mass,
                      std::span<double> tension_density) {
   const double self = W_tension.W(0.0);
-  gather_pairs<double, D>(
+  gather_pairs<D>(
       range, list, Segment::FluidWide, W_tension.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](double& sum, std::size_t, std::uint32_t j, const Vec<D>&, double r2) {
-        sum += mass[j] * W_tension.W(std::sqrt(r2));
-      },
+      [&](const Pairs<D>& p) { return p.gather(mass) * W_tension.W(p.r); },
       [&](std::size_t i, double sum) {
         tension_density[i] = kind[i] == Kind::Fluid ? sum + mass[i] * self : 0.0;
       });

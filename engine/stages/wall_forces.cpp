@@ -8,15 +8,6 @@
 
 namespace sph::engine {
 
-namespace {
-template <int D>
-struct WallSum {
-  Vec<D> pressure_acceleration = Vec<D>::Zero();
-  double drag_rate = 0.0;  // λ_i, 1/s
-  Vec<D> into_wall = Vec<D>::Zero();  // Σ_wall V_j ∇_i W_ij, towards the wall
-};
-}  // namespace
-
 template <int D, class Kernel>
 void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  const WallFriction& friction, std::span<const Kind> kind,
@@ -24,35 +15,41 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  std::span<const double> mass, std::span<const double> density,
                  std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate, std::span<Vec<D>> drag_normal) {
-  auto push_only = [&](std::size_t k) { return std::max(pressure_over_density2[k], 0.0); };
-  gather_pairs<WallSum<D>, D>(
+  // The sums: the pressure (and artificial viscosity) acceleration, the drag rate λ_i (1/s) and
+  // Σ_wall V_j ∇_i W_ij, which points into the wall.
+  gather_pairs<D>(
       range, list, Segment::WallNear, W.support(), position,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](WallSum<D>& s, std::size_t i, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double F = gradient_factor(W, r2);
-        s.pressure_acceleration += pressure_term(mass[j], push_only(i), push_only(j), F) * xij;
+      [&](const Pairs<D>& p) {
+        const std::size_t i = p.i;
+        const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+        const Batch push_only_j = stdx::max(p.gather(pressure_over_density2), Batch(0.0));
+        BatchVec<D> pressure_acceleration =
+            pressure_term(mass_j, std::max(pressure_over_density2[i], 0.0), push_only_j, F) * p.xij;
         if (friction.alpha > 0)
-          s.pressure_acceleration += artificial_viscosity_term(mass[j], friction.alpha, friction.c0, friction.h,
-                                                               velocity[i].dot(xij), r2, density[i], density[j],
-                                                               friction.eta2, F) * xij;
-        s.drag_rate -= morris_viscosity_term(mass[j], friction.nu_wall, F, r2, density[i],
-                                             density[j], friction.eta2);
-        if (friction.tangential) s.into_wall += (mass[j] / density[j] * F) * xij;
+          pressure_acceleration += artificial_viscosity_term(mass_j, friction.alpha, friction.c0, friction.h,
+                                                             BatchVec<D>(velocity[i]).dot(p.xij), p.r2, density[i],
+                                                             density_j, friction.eta2, F) * p.xij;
+        const Batch drag_rate =
+            -morris_viscosity_term(mass_j, friction.nu_wall, F, p.r2, density[i], density_j, friction.eta2);
+        const BatchVec<D> into_wall = friction.tangential ? (mass_j / density_j * F) * p.xij : BatchVec<D>();
+        return std::tuple{pressure_acceleration, drag_rate, into_wall};
       },
-      [&](std::size_t i, const WallSum<D>& s) {
+      [&](std::size_t i, const std::tuple<Vec<D>, double, Vec<D>>& sums) {
+        const auto& [pressure_acceleration, drag, into_wall] = sums;
         Vec<D> dragged = velocity[i];
         if (friction.tangential) {
-          const double norm = s.into_wall.norm();
-          const Vec<D> n = norm > 0 ? Vec<D>(-s.into_wall / norm) : Vec<D>(Vec<D>::Zero());
+          const double norm = into_wall.norm();
+          const Vec<D> n = norm > 0 ? Vec<D>(-into_wall / norm) : Vec<D>(Vec<D>::Zero());
           drag_normal[i] = n;
           dragged -= dragged.dot(n) * n;
         }
         if (friction.drag == WallDrag::Explicit) {
-          acceleration[i] = s.pressure_acceleration - s.drag_rate * dragged;
+          acceleration[i] = pressure_acceleration - drag * dragged;
           drag_rate[i] = 0.0;
         } else {
-          acceleration[i] = s.pressure_acceleration;
-          drag_rate[i] = s.drag_rate;
+          acceleration[i] = pressure_acceleration;
+          drag_rate[i] = drag;
         }
       });
 }

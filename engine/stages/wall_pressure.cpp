@@ -8,29 +8,22 @@
 
 namespace sph::engine {
 
-namespace {
-struct Extrapolation {
-  double weight = 0.0;       // Σ_f W_wf
-  double pressure = 0.0;     // Σ_f p_f W_wf
-  double hydrostatic = 0.0;  // Σ_f ρ_f g (z_f − z_w) W_wf
-};
-}  // namespace
-
 template <int D, class Kernel>
 void wall_pressure(IndexRange range, const NeighbourList& list, const Kernel& W, const Tait& eos, double gravity,
                    std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<double> density,
                    std::span<double> pressure, std::span<double> pressure_over_density2) {
-  gather_pairs<Extrapolation, D>(
+  // The sums: Σ_f W_wf, Σ_f p_f W_wf and Σ_f ρ_f g (z_f − z_w) W_wf.
+  gather_pairs<D>(
       range, list, Segment::FluidNear, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Wall; },
-      [&](Extrapolation& e, std::size_t, std::uint32_t j, const Vec<D>& xij, double r2) {
-        const double w = W.W(std::sqrt(r2));
-        e.weight += w;
-        e.pressure += pressure[j] * w;
-        e.hydrostatic -= density[j] * gravity * xij[D - 1] * w;  // g·(x_w − x_f) = g (z_f − z_w)
+      [&](const Pairs<D>& pairs) {
+        const Batch w = W.W(pairs.r);
+        const Batch hydrostatic = -(pairs.gather(density) * gravity * pairs.xij[D - 1] * w);  // g·(x_w − x_f)
+        return std::tuple{w, pairs.gather(pressure) * w, hydrostatic};
       },
-      [&](std::size_t i, const Extrapolation& e) {
+      [&](std::size_t i, const std::tuple<double, double, double>& sums) {
         if (kind[i] != Kind::Wall) return;
-        const double p = e.weight > 0 ? std::max((e.pressure + e.hydrostatic) / e.weight, 0.0) : 0.0;
+        const auto& [weight, weighted_pressure, hydrostatic] = sums;
+        const double p = weight > 0 ? std::max((weighted_pressure + hydrostatic) / weight, 0.0) : 0.0;
         const double rho = eos.rho0 * std::pow(p / eos.b + 1.0, 1.0 / eos.gamma);
         pressure[i] = p;
         density[i] = rho;

@@ -5,6 +5,7 @@
 
 #include "engine/diagnostics.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "kernels/simd.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/params_file.hpp"
 #include "scenarios/run/stage_table.hpp"
@@ -30,6 +31,7 @@ void SummaryWriter<D>::finish(const engine::Simulation<D>& sim) {
   s["sim_time_s"] = sim.time();
   s["wall_time_s"] = wall_time;
   s["threads"] = context_.threads;
+  s["build"] = {{"simd", kernels::simd_instruction_set()}, {"pair_batch_lanes", kernels::batch_lanes}};
   s["checksum"] = fmt::format("{:016x}", engine::checksum(sim.particles()));
   s["neighbour_rebuilds"] = sim.rebuilds();
   s["removed_particles"] = sim.removed();

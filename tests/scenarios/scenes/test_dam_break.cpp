@@ -13,8 +13,8 @@ TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
   // Z ≈ 1.55 there: the coarse run is ahead, as the fine ones are (up to 20% at dx = 0.01 m; the
   // README, "The dam break", explains the experiment's clock delay).
   CHECK(s["steps"].get<int>() == 1951);
-  CHECK(s["checksum"].get<std::string>() == "9422bb0c70aff65f");
-  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796204485).epsilon(1e-9));
+  CHECK(s["checksum"].get<std::string>() == "9951cda149355929");
+  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796143245).epsilon(1e-9));
 }
 
 TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {

@@ -1,0 +1,102 @@
+#pragma once
+// The SIMD layer: a batch of 8 doubles (std::experimental::simd, the Parallelism TS v2 that GCC 12's
+// libstdc++ ships), one register with AVX-512, two with AVX2, four with SSE2. Chosen over Highway
+// and xsimd because it needs no package, reads as ordinary arithmetic (the kernels and pair terms
+// are the same source for a double and a batch) and is on its way into the standard (C++26
+// std::simd). The width is fixed rather than native so that a pair loop sums its terms in the same
+// order whatever the instruction set: a portable and a native build give the same numbers.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <experimental/simd>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace sph::kernels {
+
+namespace stdx = std::experimental;
+
+inline constexpr int batch_lanes = 8;
+// deduce_t picks the native ABI where one register holds 8 (AVX-512) and fixed_size elsewhere.
+using Batch = stdx::simd<double, stdx::simd_abi::deduce_t<double, batch_lanes>>;
+using BatchMask = Batch::mask_type;
+
+// max(x, 0), lane by lane.
+inline Batch positive_part(Batch x) {
+  stdx::where(x < 0.0, x) = 0.0;
+  return x;
+}
+
+// max(a, b) for a double and a batch alike.
+inline double larger(double a, double b) { return std::max(a, b); }
+inline Batch larger(const Batch& a, const Batch& b) { return stdx::max(a, b); }
+
+// 1/√x for x > 0 by multiplications alone: a first guess from the bits of x (the 64-bit constant
+// of Lomont 2003, relative error ≤ 3.5%), then four Newton steps y ← y (3/2 − x/2 · y²), each of
+// which squares the error (3.5% → 2e-3 → 5e-6 → 4e-11 → rounding, a few ulp). It replaces a
+// vector square root and a division, both long-latency on a 512-bit register (measured: the
+// cohesion loop gains 10%), and being plain IEEE arithmetic it gives the same bits on every
+// instruction set.
+inline constexpr std::int64_t reciprocal_sqrt_magic = 0x5FE6EB50C7B537A9;
+inline constexpr int reciprocal_sqrt_newton_steps = 4;
+inline Batch reciprocal_sqrt(const Batch& x) {
+  using Bits = stdx::rebind_simd_t<std::int64_t, Batch>;
+  const Bits bits = stdx::__proposed::simd_bit_cast<Bits>(x);
+  Batch y = stdx::__proposed::simd_bit_cast<Batch>(Bits(reciprocal_sqrt_magic) - (bits >> 1));
+  const Batch half_x = 0.5 * x;
+  for (int n = 0; n < reciprocal_sqrt_newton_steps; ++n) y = y * (1.5 - half_x * (y * y));
+  return y;
+}
+inline double reciprocal_sqrt(double x) {
+  double y = std::bit_cast<double>(reciprocal_sqrt_magic - (std::bit_cast<std::int64_t>(x) >> 1));
+  const double half_x = 0.5 * x;
+  for (int n = 0; n < reciprocal_sqrt_newton_steps; ++n) y = y * (1.5 - half_x * (y * y));
+  return y;
+}
+
+// mask ? a : b, lane by lane; the bool form lets a term be written once for a double and a batch.
+inline Batch select(const BatchMask& mask, Batch a, const Batch& b) {
+  stdx::where(!mask, a) = b;
+  return a;
+}
+inline double select(bool mask, double a, double b) { return mask ? a : b; }
+
+// The sum of the lanes in a fixed order, (0+1 + 2+3) + (4+5 + 6+7), independent of the ISA.
+inline double lane_sum(const Batch& b) {
+  std::array<double, batch_lanes> a;
+  b.copy_to(a.data(), stdx::element_aligned);
+  return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
+// base[stride · index[l]] for the 8 lanes: one hardware gather with AVX-512, 8 loads otherwise.
+inline Batch gather(const double* base, const std::uint32_t* index, int stride) {
+#if defined(__AVX512F__)
+  const __m256i offsets = _mm256_mullo_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)),
+                                             _mm256_set1_epi32(stride));
+  return Batch(_mm512_i32gather_pd(offsets, base, 8));
+#else
+  return Batch([&](auto l) { return base[static_cast<std::size_t>(stride) * index[l]]; });
+#endif
+}
+
+// The instruction set the compiler was allowed to use for this build.
+constexpr const char* simd_instruction_set() {
+#if defined(__AVX512F__)
+  return "avx512";
+#elif defined(__AVX2__)
+  return "avx2";
+#elif defined(__AVX__)
+  return "avx";
+#elif defined(__SSE4_2__)
+  return "sse4.2";
+#elif defined(__SSE2__)
+  return "sse2";
+#else
+  return "scalar";
+#endif
+}
+
+}  // namespace sph::kernels

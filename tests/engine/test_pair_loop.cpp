@@ -1,0 +1,69 @@
+// The batched neighbour loop (engine/pair_loop.hpp): on a hand-made list whose segments are not
+// multiples of the batch width, every pair inside the support counts once and nothing else does
+// (padding lanes, entries past the support), tuples of sums come back component by component,
+// and per-entry state is read and written only for the pairs inside the support.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "engine/pair_loop.hpp"
+
+using namespace sph::engine;
+
+namespace {
+// Particle 0 sees particles 1..n (segment FluidNear), at distances 0.1, 0.2, …; particle 1 sees 0.
+struct Setup {
+  std::vector<Vec<2>> x;
+  NeighbourList list;
+  explicit Setup(std::uint32_t n) {
+    x.push_back(Vec<2>::Zero());
+    for (std::uint32_t k = 1; k <= n; ++k) x.push_back(Vec<2>(0.1 * k, 0.0));
+    list.rows.resize(x.size());
+    list.rows[0] = {0, 0, n, n};
+    for (std::uint32_t k = 1; k <= n; ++k) list.index.push_back(k);
+    list.index.push_back(0);
+    list.rows[1] = {n, n, n + 1, n + 1};
+    for (std::size_t k = 2; k < x.size(); ++k) list.rows[k] = {n + 1, n + 1, n + 1, n + 1};
+  }
+};
+}  // namespace
+
+TEST_CASE("pair loop: 13 neighbours, support 1.05: the 10 inside count once each, padding never") {
+  Setup s(13);
+  std::vector<double> count(s.x.size()), sum_r2(s.x.size());
+  std::vector<Vec<2>> sum_x(s.x.size());
+  gather_pairs<2>(
+      IndexRange{0, s.x.size()}, s.list, Segment::FluidNear, 1.05, std::span<const Vec<2>>(s.x), every_particle,
+      [](const Pairs<2>& p) { return std::tuple{Batch(1.0), p.r2, p.xij}; },
+      [&](std::size_t i, const std::tuple<double, double, Vec<2>>& t) {
+        count[i] = std::get<0>(t), sum_r2[i] = std::get<1>(t), sum_x[i] = std::get<2>(t);
+      });
+  CHECK(count[0] == 10);  // 0.1 … 1.0 inside 1.05; 1.1, 1.2, 1.3 outside
+  double expected_r2 = 0.0, expected_x = 0.0;
+  for (int k = 1; k <= 10; ++k) expected_r2 += 0.01 * k * k, expected_x -= 0.1 * k;
+  CHECK(sum_r2[0] == doctest::Approx(expected_r2).epsilon(1e-14));
+  CHECK(sum_x[0][0] == doctest::Approx(expected_x).epsilon(1e-14));
+  CHECK(sum_x[0][1] == 0.0);
+  CHECK(count[1] == 1);  // particle 1's one neighbour, a batch of 1 and 7 padding lanes
+  CHECK(sum_x[1][0] == doctest::Approx(0.1).epsilon(1e-15));
+  for (std::size_t k = 2; k < s.x.size(); ++k) CHECK(count[k] == 0);
+}
+
+TEST_CASE("pair loop: per-entry state is stored for the pairs inside the support only") {
+  Setup s(11);
+  std::vector<double> per_entry(s.list.entries(), -1.0);
+  gather_pairs<2>(
+      IndexRange{0, 1}, s.list, Segment::FluidNear, 0.55, std::span<const Vec<2>>(s.x), every_particle,
+      [&](const Pairs<2>& p) {
+        const Batch before = p.load(per_entry);
+        p.store(per_entry, p.r2);
+        return before;
+      },
+      [&](std::size_t, double before) { CHECK(before == -5.0); });  // 5 pairs inside read −1 each
+  for (std::size_t e = 0; e < per_entry.size(); ++e) {
+    const double r = 0.1 * static_cast<double>(e + 1);
+    if (e < 5) CHECK(per_entry[e] == doctest::Approx(r * r).epsilon(1e-14));
+    else CHECK(per_entry[e] == -1.0);
+  }
+}
