@@ -123,9 +123,25 @@ void Simulation<D>::check_domain(const char* stage) {
   force_rebuild_ = true;
 }
 
+// The fields the stages declare (TaskGraph::Access). Besides the particle and derivative arrays
+// of the same names: "list" (the neighbour list), "pair_kernel" (the density drift's per-entry
+// cache and its validity), "rebuild_request" (a forced rebuild after a removal), "time" and
+// "step" (the chosen Δt and its criterion).
+namespace {
+using Fields = std::vector<std::string>;
+const Fields particle_fields{"id",       "kind",     "mass",     "position",        "velocity",
+                             "velocity_previous",   "density",  "density_previous", "pressure",
+                             "tension_density"};
+// What a domain check may change: it removes escaped particles and asks for a rebuild.
+const Fields domain_check{"kind", "velocity", "velocity_previous", "rebuild_request"};
+Fields operator+(Fields a, const Fields& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+}  // namespace
+
 template <int D>
 void Simulation<D>::build_graph() {
-  using NodeId = TaskGraph::NodeId;
   const std::size_t n = particles_.size();
   const Tait eos(model_.rho0, model_.c0, model_.gamma);
   const double wall_floor = model_.rho0;
@@ -140,9 +156,8 @@ void Simulation<D>::build_graph() {
     const kernels::CubicSpline<D> W_tension(model_.tension_h > 0 ? model_.tension_h : model_.h);
     const kernels::CubicSpline<D> W_adhesion(model_.h);
 
-    std::vector<NodeId> start;
     if (kdk) {
-      start.push_back(graph_.add("kdk_open", [=, this] {
+      graph_.add("kdk_open", [=, this] {
         const double dt = last_step_.dt;
         for_blocks(n, [&](IndexRange r) {
           kdk_open<D>(r, dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate, drag_normal(),
@@ -151,20 +166,22 @@ void Simulation<D>::build_graph() {
         time_ += dt;
         check_finite("kdk_open", "position", doubles(particles_.position), D);
         check_domain("kdk_open");
-      }));
+      }, {.reads = {"step", "time", "kind", "acceleration", "drag_rate", "drag_normal", "position", "velocity"},
+          .writes = Fields{"position", "velocity", "time"} + domain_check});
     }
-    const NodeId neighbours = graph_.add("neighbours", [=, this] {
+    // A rebuild sorts the particles, so it rewrites every particle field.
+    graph_.add("neighbours", [=, this] {
       if (rebuild_.update(particles_, list_, force_rebuild_)) {
         force_rebuild_ = false;
         pair_kernel_valid_ = false;
       }
-    }, start);
+    }, {.reads = {"position", "rebuild_request"},
+        .writes = particle_fields + Fields{"list", "pair_kernel", "rebuild_request"}});
 
     // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
-    NodeId density_ready = neighbours;
     if (kdk) {
       const double list_radius = model_.narrow_support() + model_.skin;
-      density_ready = graph_.add("density_update", [=, this] {
+      graph_.add("density_update", [=, this] {
         const double dt = last_step_.dt;
         pair_kernel_.resize(list_.entries());
         for_blocks(n, [&](IndexRange r) {
@@ -174,17 +191,15 @@ void Simulation<D>::build_graph() {
         });
         pair_kernel_valid_ = true;
         check_finite("density_update", "density", particles_.density, 1);
-      }, {neighbours});
-    }
-    std::vector<NodeId> readers{density_ready};  // every node reading the state, before it moves
-    if (!kdk) {
-      readers.push_back(graph_.add("continuity", [=, this] {
+      }, {.reads = {"step", "list", "kind", "position", "velocity", "mass"}, .writes = {"density", "pair_kernel"}});
+    } else {
+      graph_.add("continuity", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           continuity<D>(r, list_, W, particles_.position, particles_.velocity, particles_.mass,
                         derivatives_.density_rate);
         });
         check_finite("continuity", "density rate", derivatives_.density_rate, 1);
-      }, {neighbours}));
+      }, {.reads = {"list", "position", "velocity", "mass"}, .writes = {"density_rate"}});
     }
 
     // Tait tension kept out of the pressure kernel (clipped, or routed through W̃), and the
@@ -195,76 +210,74 @@ void Simulation<D>::build_graph() {
     auto tension_over_density2 = [this, tension_field] {
       return tension_field ? std::span<double>(derivatives_.tension_over_density2) : std::span<double>();
     };
-    const NodeId pressure = graph_.add("equation_of_state", [=, this] {
+    graph_.add("equation_of_state", [=, this] {
       for_blocks(n, [&](IndexRange r) {
         equation_of_state(r, eos, split_tension, particles_.density, particles_.pressure,
                           derivatives_.pressure_over_density2, tension_over_density2());
       });
       check_finite("equation_of_state", "pressure", particles_.pressure, 1);
-    }, {density_ready});
+    }, {.reads = {"density"}, .writes = {"pressure", "pressure_over_density2", "tension_over_density2"}});
+    if (model_.wall && model_.wall_boundary == WallBoundary::Extrapolated) {  // the wall's state from the fluid's
+      graph_.add("wall_pressure", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          wall_pressure<D>(r, list_, W, eos, model_.gravity, particles_.kind, particles_.position, particles_.density,
+                           particles_.pressure, derivatives_.pressure_over_density2);
+        });
+        check_finite("wall_pressure", "pressure", particles_.pressure, 1);
+      }, {.reads = {"list", "kind", "position", "density", "pressure"},
+          .writes = {"density", "pressure", "pressure_over_density2"}});
+    }
 
-    std::optional<NodeId> diffusion;
     if (model_.density_diffusion > 0.0) {
       const DensityDiffusion delta{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity,
                                    model_.eta2()};
-      diffusion = graph_.add("density_diffusion", [=, this] {
+      graph_.add("density_diffusion", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           density_diffusion<D>(r, list_, W, delta, particles_.kind, particles_.position, particles_.mass,
                                particles_.density, derivatives_.diffusion_rate);
         });
         check_finite("density_diffusion", "density rate", derivatives_.diffusion_rate, 1);
-      }, {density_ready});
+      }, {.reads = {"list", "kind", "position", "mass", "density"}, .writes = {"diffusion_rate"}});
       if (!kdk) {  // Verlet integrates the rate: add the diffusion to it
-        readers.push_back(graph_.add("add_density_diffusion", [=, this] {
+        graph_.add("add_density_diffusion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             apply_density_diffusion(r, 1.0, particles_.kind, derivatives_.diffusion_rate, derivatives_.density_rate);
           });
-        }, {*diffusion, readers.back()}));
+        }, {.reads = {"kind", "diffusion_rate", "density_rate"}, .writes = {"density_rate"}});
       }
     }
 
-    std::optional<NodeId> tension;
     if (model_.needs_tension_density()) {
-      tension = graph_.add("tension_density", [=, this] {
+      graph_.add("tension_density", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           tension_density<D>(r, list_, W_tension, particles_.kind, particles_.position, particles_.mass, particles_.tension_density);
         });
         check_finite("tension_density", "tension density", particles_.tension_density, 1);
-      }, {neighbours});
-      readers.push_back(*tension);
+      }, {.reads = {"list", "kind", "position", "mass"}, .writes = {"tension_density"}});
     }
 
     const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
     const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
-    std::vector<NodeId> forces;
-    forces.push_back(graph_.add("fluid_forces", [=, this] {
+    graph_.add("fluid_forces", [=, this] {
       for_blocks(n, [&](IndexRange r) {
         fluid_forces<D>(r, list_, W, viscosity, stress, particles_.kind, particles_.position, particles_.velocity,
                         particles_.mass, particles_.density, derivatives_.pressure_over_density2,
                         derivatives_.tension_over_density2, derivatives_.fluid_acceleration);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
-    }, {pressure}));
+    }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure_over_density2",
+                  "tension_over_density2"},
+        .writes = {"fluid_acceleration"}});
     std::vector<std::span<const Vec<D>>> contributions{derivatives_.fluid_acceleration};
+    Fields contribution_fields{"fluid_acceleration"};
 
     if (model_.gravity != 0.0) {
-      forces.back() = graph_.add("gravity", [=, this] {
+      graph_.add("gravity", [=, this] {
         for_blocks(n, [&](IndexRange r) { gravity<D>(r, model_.gravity, particles_.kind, derivatives_.fluid_acceleration); });
-      }, {forces.back()});
+      }, {.reads = {"kind", "fluid_acceleration"}, .writes = {"fluid_acceleration"}});
     }
     if (model_.wall) {
-      NodeId wall_pressure_ready = pressure;
-      if (model_.wall_boundary == WallBoundary::Extrapolated) {
-        wall_pressure_ready = graph_.add("wall_pressure", [=, this] {
-          for_blocks(n, [&](IndexRange r) {
-            wall_pressure<D>(r, list_, W, eos, model_.gravity, particles_.kind, particles_.position, particles_.density,
-                             particles_.pressure, derivatives_.pressure_over_density2);
-          });
-          check_finite("wall_pressure", "pressure", particles_.pressure, 1);
-        }, {pressure});
-        readers.push_back(wall_pressure_ready);
-      }
-      forces.push_back(graph_.add("wall_forces", [=, this] {
+      graph_.add("wall_forces", [=, this] {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
                                     model_.artificial_viscosity, model_.c0, model_.h, tangential};
         for_blocks(n, [&](IndexRange r) {
@@ -274,59 +287,61 @@ void Simulation<D>::build_graph() {
         });
         check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
         check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);
-      }, {wall_pressure_ready}));
+      }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure_over_density2"},
+          .writes = {"wall_acceleration", "drag_rate", "drag_normal"}});
       contributions.push_back(derivatives_.wall_acceleration);
+      contribution_fields.push_back("wall_acceleration");
     }
     if (model_.damping_rate > 0.0) {
       const bool add = model_.wall;
-      std::vector<NodeId> after{neighbours};
-      if (model_.wall) after = {forces.back()};
-      const NodeId damping = graph_.add("damping", [=, this] {
+      graph_.add("damping", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           uniform_damping(r, model_.damping_rate, add, particles_.kind, derivatives_.drag_rate);
         });
-      }, after);
-      if (model_.wall) forces.back() = damping;
-      else forces.push_back(damping);
+      }, {.reads = {"kind", "drag_rate"}, .writes = {"drag_rate"}});
     }
     if (model_.cohesion) {
       const double k = model_.cohesion_k;
       auto routed = [this, routed_tension] {
         return routed_tension ? std::span<const double>(derivatives_.tension_over_density2) : std::span<const double>();
       };
+      Fields reads{"list", "kind", "position", "mass"};
+      if (routed_tension) reads.push_back("tension_over_density2");
       if (model_.cohesion_form == CohesionForm::General) {
-        forces.push_back(graph_.add("cohesion", [=, this] {
+        reads.push_back("tension_density");
+        graph_.add("cohesion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             cohesion_from_tension_density<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass,
                                              particles_.tension_density, routed(), derivatives_.cohesion_acceleration);
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, routed_tension ? std::vector<NodeId>{*tension, pressure} : std::vector<NodeId>{*tension}));
+        }, {.reads = reads, .writes = {"cohesion_acceleration"}});
       } else {
-        forces.push_back(graph_.add("cohesion", [=, this] {
+        graph_.add("cohesion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             cohesion<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass, routed(),
                         derivatives_.cohesion_acceleration);
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, {routed_tension ? pressure : neighbours}));
+        }, {.reads = reads, .writes = {"cohesion_acceleration"}});
       }
       contributions.push_back(derivatives_.cohesion_acceleration);
+      contribution_fields.push_back("cohesion_acceleration");
     }
     if (model_.adhesion) {
-      forces.push_back(graph_.add("adhesion", [=, this] {
+      graph_.add("adhesion", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           adhesion<D>(r, list_, W_adhesion, model_.adhesion_k, particles_.kind, particles_.position, particles_.mass, derivatives_.adhesion_acceleration);
         });
         check_finite("adhesion", "acceleration", doubles(derivatives_.adhesion_acceleration), D);
-      }, {neighbours}));
+      }, {.reads = {"list", "kind", "position", "mass"}, .writes = {"adhesion_acceleration"}});
       contributions.push_back(derivatives_.adhesion_acceleration);
+      contribution_fields.push_back("adhesion_acceleration");
     }
 
-    const NodeId total = graph_.add("accelerations", [=, this] {
+    graph_.add("accelerations", [=, this] {
       for_blocks(n, [&](IndexRange r) { sum_accelerations<D>(r, contributions, derivatives_.acceleration); });
-    }, forces);
-    readers.push_back(total);
+    }, {.reads = contribution_fields, .writes = {"acceleration"}});
 
     auto time_step = [=, this] {
       const Extremes e = reduce_blocks(
@@ -341,45 +356,42 @@ void Simulation<D>::build_graph() {
             "{:.3e} s, limited by the {} criterion",
             steps_ + 1, time_, last_step_.dt, model_.dt_floor, to_string(last_step_.limit)));
     };
+    const Access time_step_access{.reads = {"time", "kind", "velocity", "acceleration"}, .writes = {"step"}};
 
-    if (kdk && diffusion) {  // after the step's last density reader, with the step's Δt
-      std::vector<NodeId> after = readers;
-      after.push_back(*diffusion);
-      readers.push_back(graph_.add("apply_density_diffusion", [=, this] {
+    if (kdk && model_.density_diffusion > 0.0) {  // after the step's last density reader, with the step's Δt
+      graph_.add("apply_density_diffusion", [=, this] {
         const double dt = last_step_.dt;
         for_blocks(n, [&](IndexRange r) {
           apply_density_diffusion(r, dt, particles_.kind, derivatives_.diffusion_rate, particles_.density);
         });
         check_finite("apply_density_diffusion", "density", particles_.density, 1);
-      }, after));
+      }, {.reads = {"step", "kind", "diffusion_rate", "density"}, .writes = {"density"}});
     }
     if (kdk) {
-      const NodeId close = graph_.add("kdk_close", [=, this] {
+      graph_.add("kdk_close", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           kdk_close<D>(r, last_step_.dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
                        drag_normal(), particles_.velocity);
         });
         check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
-      }, readers);
-      graph_.add("time_step", time_step, {close});
-      if (model_.shifting > 0.0) {  // after every reader of this step's positions and the closing kick
+      }, {.reads = {"step", "kind", "acceleration", "drag_rate", "drag_normal", "velocity"}, .writes = {"velocity"}});
+      if (model_.shifting > 0.0) {  // with the step's own Δt, before the next one is chosen
         const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx};
-        std::vector<NodeId> after = readers;
-        after.push_back(close);
-        const NodeId shift = graph_.add("particle_shift", [=, this] {
+        graph_.add("particle_shift", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,
                               particles_.velocity, particles_.mass, particles_.density, derivatives_.shift);
           });
-        }, after);
+        }, {.reads = {"list", "step", "kind", "position", "velocity", "mass", "density"}, .writes = {"shift"}});
         graph_.add("apply_shift", [=, this] {
           for_blocks(n, [&](IndexRange r) { apply_shift<D>(r, particles_.kind, derivatives_.shift, particles_.position); });
           check_finite("apply_shift", "position", doubles(particles_.position), D);
           check_domain("apply_shift");
-        }, {shift});
+        }, {.reads = {"kind", "shift", "position"}, .writes = Fields{"position"} + domain_check});
       }
+      graph_.add("time_step", time_step, time_step_access);
     } else {
-      const NodeId chosen = graph_.add("time_step", time_step, readers);
+      graph_.add("time_step", time_step, time_step_access);
       graph_.add("verlet_update", [=, this] {
         const bool corrector = (steps_ + 1) % static_cast<std::size_t>(model_.verlet_corrector_every) == 0;
         const double dt = last_step_.dt;
@@ -392,9 +404,47 @@ void Simulation<D>::build_graph() {
         check_finite("verlet_update", "velocity", doubles(particles_.velocity), D);
         check_finite("verlet_update", "density", particles_.density, 1);
         check_domain("verlet_update");
-      }, {chosen});
+      }, {.reads = {"step", "time", "kind", "acceleration", "density_rate", "drag_rate", "drag_normal", "position",
+                    "velocity", "velocity_previous", "density", "density_previous"},
+          .writes = Fields{"position", "velocity", "velocity_previous", "density", "density_previous", "time"} +
+                    domain_check});
     }
   });
+}
+
+template <int D>
+std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::declared_fields() const {
+  auto bytes = [](const auto& v) { return std::as_bytes(std::span(v)); };
+  auto one = [](const auto& x) { return std::as_bytes(std::span(&x, 1)); };
+  const auto& p = particles_;
+  const auto& d = derivatives_;
+  return {{"id", {bytes(p.id)}},
+          {"kind", {bytes(p.kind)}},
+          {"mass", {bytes(p.mass)}},
+          {"position", {bytes(p.position)}},
+          {"velocity", {bytes(p.velocity)}},
+          {"velocity_previous", {bytes(p.velocity_previous)}},
+          {"density", {bytes(p.density)}},
+          {"density_previous", {bytes(p.density_previous)}},
+          {"pressure", {bytes(p.pressure)}},
+          {"tension_density", {bytes(p.tension_density)}},
+          {"density_rate", {bytes(d.density_rate)}},
+          {"drag_rate", {bytes(d.drag_rate)}},
+          {"pressure_over_density2", {bytes(d.pressure_over_density2)}},
+          {"tension_over_density2", {bytes(d.tension_over_density2)}},
+          {"diffusion_rate", {bytes(d.diffusion_rate)}},
+          {"drag_normal", {bytes(d.drag_normal)}},
+          {"shift", {bytes(d.shift)}},
+          {"fluid_acceleration", {bytes(d.fluid_acceleration)}},
+          {"wall_acceleration", {bytes(d.wall_acceleration)}},
+          {"cohesion_acceleration", {bytes(d.cohesion_acceleration)}},
+          {"adhesion_acceleration", {bytes(d.adhesion_acceleration)}},
+          {"acceleration", {bytes(d.acceleration)}},
+          {"list", {bytes(list_.rows), bytes(list_.index)}},
+          {"pair_kernel", {bytes(pair_kernel_), one(pair_kernel_valid_)}},
+          {"rebuild_request", {one(force_rebuild_)}},
+          {"time", {one(time_)}},
+          {"step", {one(last_step_.dt), one(last_step_.limit), bytes(limit_counts_)}}};
 }
 
 template struct Derivatives<2>;

@@ -3,7 +3,11 @@
 // graph that advances them. The graph is assembled from the model: a stage the scene does not
 // need (no wall, no gravity, no cohesion, no adhesion, no ρ̃) has no node.
 #include <array>
+#include <cstddef>
+#include <map>
 #include <memory>
+#include <span>
+#include <string>
 
 #include "io/binary_stream.hpp"
 #include "model.hpp"
@@ -71,6 +75,9 @@ class Simulation {
 
   const TaskGraph& graph() const { return graph_; }
   TaskGraph& graph() { return graph_; }
+  // Every field the stages declare (TaskGraph::Access), by name, as the bytes that hold it: for
+  // the test that checks each stage's declared writes against what its body changes.
+  std::map<std::string, std::vector<std::span<const std::byte>>> declared_fields() const;
 
  private:
   void build_graph();

@@ -1,11 +1,13 @@
-// The step's task graph (engine/task_graph.cpp): nodes run after their predecessors, a failing
-// stage skips its dependents (and only them) and its exception reaches the caller of run(), the
-// earliest failure in insertion order wins whatever the scheduling, and a graph runs again after
-// a failure.
+// The step's task graph (engine/task_graph.cpp): edges follow from what the stages declare they
+// read and write, nodes run after their predecessors, a failing stage skips its dependents (and
+// only them) and its exception reaches the caller of run(), the earliest failure in insertion
+// order wins whatever the scheduling, and a graph runs again after a failure.
 #include <doctest/doctest.h>
 #include <oneapi/tbb/global_control.h>
 
 #include <atomic>
+#include <string>
+#include <vector>
 #include <stdexcept>
 
 #include "engine/task_graph.hpp"
@@ -22,11 +24,11 @@ TEST_CASE("task graph: every node runs once per run, after all of its predecesso
   std::atomic<int> clock{0};
   int at[5] = {-1, -1, -1, -1, -1};
   auto stamp = [&](int k) { return [&, k] { at[k] = clock++; }; };
-  const auto a = g.add("a", stamp(0));
-  const auto b = g.add("b", stamp(1), {a});
-  const auto c = g.add("c", stamp(2), {a});
-  const auto d = g.add("d", stamp(3), {b, c});
-  g.add("e", stamp(4), {d});
+  g.add("a", stamp(0), {.writes = {"x"}});
+  g.add("b", stamp(1), {.reads = {"x"}, .writes = {"y"}});
+  g.add("c", stamp(2), {.reads = {"x"}, .writes = {"z"}});
+  g.add("d", stamp(3), {.reads = {"y", "z"}, .writes = {"w"}});
+  g.add("e", stamp(4), {.reads = {"w"}});
   for (int run = 0; run < 20; ++run) {
     g.run();
     CHECK(at[0] < at[1]);
@@ -42,14 +44,14 @@ TEST_CASE("task graph: every node runs once per run, after all of its predecesso
 TEST_CASE("task graph: a failing stage skips its dependents, not the others, and its exception reaches run()'s caller") {
   TaskGraph g;
   bool fail = true;
-  const auto a = g.add("a", [] {});
+  const auto a = g.add("a", [] {}, {.writes = {"x"}});
   const auto b = g.add("b", [&] {
     if (fail) throw std::runtime_error("b failed");
-  }, {a});
-  const auto c = g.add("c", [] {}, {b});
-  const auto d = g.add("d", [] {}, {c});     // skipped through c
-  const auto e = g.add("e", [] {}, {a});     // independent of b
-  const auto f = g.add("f", [] {}, {b, e});  // one broken predecessor is enough
+  }, {.reads = {"x"}, .writes = {"y"}});
+  const auto c = g.add("c", [] {}, {.reads = {"y"}, .writes = {"z"}});
+  const auto d = g.add("d", [] {}, {.reads = {"z"}});                     // skipped through c
+  const auto e = g.add("e", [] {}, {.reads = {"x"}, .writes = {"u"}});   // independent of b
+  const auto f = g.add("f", [] {}, {.reads = {"y", "u"}});              // one broken predecessor is enough
   CHECK_THROWS_WITH_AS(g.run(), "b failed", std::runtime_error);
   CHECK(calls(g, a) == 1);
   CHECK(calls(g, b) == 1);
@@ -71,7 +73,33 @@ TEST_CASE("task graph: of two failures the earlier-added node's is rethrown, wha
     volatile double x = 0;
     for (int k = 0; k < 100000; ++k) x = x + k;  // finishes after "fast" on most runs
     throw std::runtime_error("slow failed");
-  });
-  g.add("fast", [] { throw std::logic_error("fast failed"); });
+  }, {.writes = {"s"}});
+  g.add("fast", [] { throw std::logic_error("fast failed"); }, {.writes = {"f"}});
   for (int run = 0; run < 20; ++run) CHECK_THROWS_WITH_AS(g.run(), "slow failed", std::runtime_error);
+}
+
+TEST_CASE("task graph: edges from declarations: read after write, write after read, write after write") {
+  TaskGraph g;
+  g.add("write_x", [] {}, {.writes = {"x"}});
+  g.add("read_x", [] {}, {.reads = {"x"}, .writes = {"a"}});
+  g.add("read_x_too", [] {}, {.reads = {"x"}, .writes = {"b"}});  // beside read_x: both only read x
+  g.add("rewrite_x", [] {}, {.reads = {"a"}, .writes = {"x"}});  // after both readers of the old x
+  g.add("write_b", [] {}, {.writes = {"b"}});                    // after the last writer of b
+  g.add("independent", [] {}, {.writes = {"c"}});
+  using E = std::vector<std::pair<std::string, std::string>>;
+  // rewrite_x follows read_x through a (read after write) and x (write after read): one edge; the
+  // edge write_x → rewrite_x is implied through read_x and left out.
+  CHECK(g.edges() == E{{"write_x", "read_x"}, {"write_x", "read_x_too"}, {"read_x", "rewrite_x"},
+                       {"read_x_too", "rewrite_x"}, {"read_x_too", "write_b"}});
+  CHECK(g.conflicts().empty());
+}
+
+TEST_CASE("task graph: run_in_order runs every node in insertion order and reports before and after") {
+  TaskGraph g;
+  std::vector<std::string> log;
+  g.add("first", [&] { log.push_back("first"); }, {.writes = {"x"}});
+  g.add("second", [&] { log.push_back("second"); }, {.writes = {"y"}});
+  g.run_in_order([&](TaskGraph::NodeId id, bool after) { log.push_back((after ? "after " : "before ") + std::to_string(id)); });
+  CHECK(log == std::vector<std::string>{"before 0", "first", "after 0", "before 1", "second", "after 1"});
+  CHECK(g.times()[0].calls == 1);
 }
