@@ -53,17 +53,14 @@ Energy energy(const Simulation<D>& sim) {
   });
   if (m.cohesion) {
     const kernels::CubicSpline<D> W(m.tension_h);
-    const double support2 = W.support() * W.support();
-    const auto& list = sim.neighbours();
-    e.cohesion = sum_over<D>(n, [&](std::size_t i) {
-      if (!fluid(i)) return 0.0;
-      double s = 0.0;
-      for (std::uint32_t j : list.of(i, Segment::FluidWide)) {
-        const double r2 = (p.position[i] - p.position[j]).squaredNorm();
-        if (r2 < support2) s += p.mass[j] * W.W(std::sqrt(r2));
-      }
-      return -m.cohesion_k * p.mass[i] * s;
+    std::vector<double> potential(n, 0.0);  // −k m_i Σ_j m_j W̃_ij
+    for_blocks(n, [&](IndexRange range) {
+      gather_pairs<D>(
+          range, sim.neighbours(), Segment::FluidWide, W.support(), std::span<const Vec<D>>(p.position), fluid,
+          [&](const Pairs<D>& pairs) { return pairs.gather(p.mass) * W.W(pairs.r); },
+          [&](std::size_t i, double s) { potential[i] = -m.cohesion_k * p.mass[i] * s; });
     });
+    e.cohesion = sum_over<D>(n, [&](std::size_t i) { return potential[i]; });
   }
   return e;
 }
@@ -157,10 +154,39 @@ std::uint64_t checksum(const Particles<D>& p) {
   return hash;
 }
 
+template <int D>
+double fluid_pairs_within(const Simulation<D>& sim, Segment segment, double support) {
+  const auto& p = sim.particles();
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
+    double count = 0.0;
+    gather_pairs<D>(range, sim.neighbours(), segment, support, std::span<const Vec<D>>(p.position), fluid,
+                    [](const Pairs<D>&) { return Batch(1.0); }, [&](std::size_t, double c) { count += c; });
+    return count;
+  }, [](double a, double b) { return a + b; });
+}
+
+template <int D>
+double nearest_fluid_pair2(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  // Every entry: none has moved out further than the list radius plus the skin since the build.
+  const double list_radius = sim.model().narrow_support() + 2.0 * sim.model().skin;
+  return reduce_blocks(p.size(), std::numeric_limits<double>::infinity(), [&](IndexRange range) {
+    double nearest = std::numeric_limits<double>::infinity();
+    gather_pairs<D>(range, sim.neighbours(), Segment::FluidNear, list_radius, std::span<const Vec<D>>(p.position),
+                    fluid, [](const Pairs<D>& pairs) { return Smallest{pairs.r2}; },
+                    [&](std::size_t, double r2) { nearest = std::min(nearest, r2); });
+    return nearest;
+  }, [](double a, double b) { return std::min(a, b); });
+}
+
 #define SPH_INSTANTIATE(D)                                       \
   template Energy energy<D>(const Simulation<D>&);               \
   template double velocity_noise<D>(const Simulation<D>&);       \
   template double clumped_fraction<D>(const Simulation<D>&);     \
+  template double fluid_pairs_within<D>(const Simulation<D>&, Segment, double); \
+  template double nearest_fluid_pair2<D>(const Simulation<D>&);  \
   template double tension_fraction<D>(const Simulation<D>&);     \
   template Vec<D> fluid_momentum<D>(const Particles<D>&);        \
   template Vec<D> fluid_centre_of_mass<D>(const Particles<D>&);  \

@@ -43,6 +43,14 @@ double clumped_fraction(const Simulation<D>& sim);
 template <int D>
 double tension_fraction(const Simulation<D>& sim);
 
+// The pairs within `support` in segment `segment` of every fluid particle's list, and the
+// smallest squared distance between two fluid particles (+∞ if none): the counts the summaries
+// and benchmarks report.
+template <int D>
+double fluid_pairs_within(const Simulation<D>& sim, Segment segment, double support);
+template <int D>
+double nearest_fluid_pair2(const Simulation<D>& sim);
+
 // FNV-1a over position, velocity and density of every particle, in id order: equal states give
 // equal checksums whatever the sort order or thread count.
 template <int D>

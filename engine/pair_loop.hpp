@@ -9,10 +9,12 @@
 //
 // A pair term is a small callable (const Pairs<D>&) -> contribution, written for batches: it
 // reads j's fields through `p.gather`, holds no loop, and returns its contribution to i (a Batch,
-// a BatchVec<D> or a std::tuple of them). Lanes outside the support are masked out here, not in
-// the term. `finish(i, sum)` stores the result (a double, a Vec<D> or a tuple of them).
+// a BatchVec<D> or a std::tuple of them; a Smallest for a minimum instead of a sum). Lanes outside
+// the support are masked out here, not in the term. `finish(i, sum)` stores the result (a double,
+// a Vec<D> or a tuple of them).
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <tuple>
 #include <type_traits>
@@ -67,6 +69,15 @@ template <class... Parts>
 inline auto lane_sum(const std::tuple<Parts...>& acc) {
   return std::apply([](const auto&... part) { return std::tuple{lane_sum(part)...}; }, acc);
 }
+
+// A contribution combined by minimum instead of sum (the nearest partner, say); +∞ where none.
+struct Smallest {
+  Batch value = Batch(std::numeric_limits<double>::infinity());
+};
+inline void accumulate(Smallest& acc, const BatchMask& mask, const Smallest& c) {
+  stdx::where(mask, acc.value) = stdx::min(acc.value, c.value);
+}
+inline double lane_sum(const Smallest& acc) { return stdx::hmin(acc.value); }
 
 // flatten: the term and the SIMD library's helpers are inlined into the loop, so a batch stays in
 // registers.

@@ -15,6 +15,7 @@
 #include <random>
 #include <string>
 
+#include "engine/diagnostics.hpp"
 #include "engine/simulation.hpp"
 #include "scenarios/tension.hpp"
 
@@ -82,16 +83,11 @@ engine::Particles<D> jittered_block(long n, double dx) {
 // Pairs within the support of each pairwise stage's kernel, per step.
 template <int D>
 std::map<std::string, double> pair_counts(const engine::Simulation<D>& sim) {
-  const auto& list = sim.neighbours();
-  const auto& x = sim.particles().position;
-  const double narrow2 = std::pow(sim.model().narrow_support(), 2), wide2 = std::pow(sim.model().wide_support(), 2);
-  double near = 0, fluid_near = 0, wide = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    for (auto j : list.of(i, engine::Segment::Near)) near += (x[i] - x[j]).squaredNorm() < narrow2;
-    for (auto j : list.of(i, engine::Segment::FluidNear)) fluid_near += (x[i] - x[j]).squaredNorm() < narrow2;
-    for (auto j : list.of(i, engine::Segment::FluidWide)) wide += (x[i] - x[j]).squaredNorm() < wide2;
-  }
-  return {{"density_update", near}, {"fluid_forces", fluid_near}, {"cohesion", wide}};
+  // The block is all fluid, so the fluid rows are every row.
+  const double narrow = sim.model().narrow_support(), wide = sim.model().wide_support();
+  return {{"density_update", engine::fluid_pairs_within(sim, engine::Segment::Near, narrow)},
+          {"fluid_forces", engine::fluid_pairs_within(sim, engine::Segment::FluidNear, narrow)},
+          {"cohesion", engine::fluid_pairs_within(sim, engine::Segment::FluidWide, wide)}};
 }
 
 template <int D>

@@ -10,16 +10,11 @@ namespace sph::scenarios {
 template <int D>
 nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_time) {
   const auto& p = sim.particles();
-  const auto& list = sim.neighbours();
-  const double narrow2 = std::pow(sim.model().narrow_support(), 2), wide2 = std::pow(sim.model().wide_support(), 2);
-  double near = 0, wide = 0, fluid = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != engine::Kind::Fluid) continue;
-    fluid += 1;
-    for (auto j : list.of(i, engine::Segment::Near)) near += (p.position[i] - p.position[j]).squaredNorm() < narrow2;
-    if (sim.model().cohesion)
-      for (auto j : list.of(i, engine::Segment::FluidWide)) wide += (p.position[i] - p.position[j]).squaredNorm() < wide2;
-  }
+  const double fluid = static_cast<double>(p.count(engine::Kind::Fluid));
+  const double near = engine::fluid_pairs_within(sim, engine::Segment::Near, sim.model().narrow_support());
+  const double wide = sim.model().cohesion
+                          ? engine::fluid_pairs_within(sim, engine::Segment::FluidWide, sim.model().wide_support())
+                          : 0.0;
   const double steps = static_cast<double>(sim.steps());
   return {{"particle_steps_per_s", wall_time > 0 ? p.size() * steps / wall_time : 0.0},
           {"neighbours_per_fluid_particle", fluid > 0 ? near / fluid : 0.0},
@@ -30,16 +25,13 @@ nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_ti
 template <int D>
 nlohmann::json final_state_json(const engine::Simulation<D>& sim) {
   const auto& p = sim.particles();
-  const auto& list = sim.neighbours();
-  double density_error = 0, closest2 = std::numeric_limits<double>::infinity(), speed2 = 0;
+  double density_error = 0, speed2 = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != engine::Kind::Fluid) continue;
     density_error = std::max(density_error, std::abs(p.density[i] / sim.model().rho0 - 1.0));
     speed2 = std::max(speed2, p.velocity[i].squaredNorm());
-    double nearest2 = std::numeric_limits<double>::infinity();
-    for (auto j : list.of(i, engine::Segment::FluidNear)) nearest2 = std::min(nearest2, (p.position[i] - p.position[j]).squaredNorm());
-    closest2 = std::min(closest2, nearest2);
   }
+  const double closest2 = engine::nearest_fluid_pair2(sim);
   return {{"max_density_error", density_error},
           {"min_pair_distance_over_dx", std::isfinite(closest2) ? nlohmann::json(std::sqrt(closest2) / sim.model().dx) : nlohmann::json(nullptr)},
           {"clumped_fraction", engine::clumped_fraction(sim)},  // the impact probe's measure too

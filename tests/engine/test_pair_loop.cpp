@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "engine/pair_loop.hpp"
@@ -66,4 +67,18 @@ TEST_CASE("pair loop: per-entry state is stored for the pairs inside the support
     if (e < 5) CHECK(per_entry[e] == doctest::Approx(r * r).epsilon(1e-14));
     else CHECK(per_entry[e] == -1.0);
   }
+}
+
+TEST_CASE("pair loop: a Smallest contribution gives the minimum over the pairs inside only, +inf where none") {
+  Setup s(13);
+  std::vector<double> nearest(s.x.size());
+  gather_pairs<2>(
+      IndexRange{0, s.x.size()}, s.list, Segment::FluidNear, 1.05, std::span<const Vec<2>>(s.x), every_particle,
+      // −r²: the entries past the support (r = 1.1 … 1.3, and the padding that repeats r = 1.3)
+      // would give a smaller value than any pair inside, so only the mask keeps them out.
+      [](const Pairs<2>& p) { return Smallest{-p.r2}; },
+      [&](std::size_t i, double m) { nearest[i] = m; });
+  CHECK(nearest[0] == doctest::Approx(-1.0).epsilon(1e-15));
+  CHECK(nearest[1] == doctest::Approx(-0.01).epsilon(1e-15));
+  CHECK(nearest[2] == std::numeric_limits<double>::infinity());
 }
