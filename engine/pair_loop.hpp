@@ -35,6 +35,7 @@ struct Pairs {
   Batch r2;         // |x_ij|²
   Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
   BatchMask inside;  // lanes holding a pair within the support
+  bool full = false;  // all 8 lanes hold entries of the segment
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
@@ -43,13 +44,21 @@ struct Pairs {
     return v;
   }
   // Per-pair state, one value per list entry: read and written for the lanes inside only.
+  // A full batch reads and writes its 8 entries whole and blends (a masked store is slow here).
   Batch load(std::span<const double> per_entry) const {
     Batch v(0.0);
-    stdx::where(inside, v).copy_from(per_entry.data() + entry, stdx::element_aligned);
+    if (full) v.copy_from(per_entry.data() + entry, stdx::element_aligned);
+    else stdx::where(inside, v).copy_from(per_entry.data() + entry, stdx::element_aligned);
     return v;
   }
   void store(std::span<double> per_entry, const Batch& v) const {
-    stdx::where(inside, v).copy_to(per_entry.data() + entry, stdx::element_aligned);
+    if (full) {
+      Batch kept(per_entry.data() + entry, stdx::element_aligned);
+      stdx::where(inside, kept) = v;
+      kept.copy_to(per_entry.data() + entry, stdx::element_aligned);
+    } else {
+      stdx::where(inside, v).copy_to(per_entry.data() + entry, stdx::element_aligned);
+    }
   }
 };
 
@@ -103,6 +112,7 @@ template <int D, class Active, class Term, class Finish>
         else
           for (std::size_t l = 0; l < batch_lanes; ++l) p.j[l] = neighbours[k + std::min(l, count - 1)];
         p.entry = first + k;
+        p.full = count == batch_lanes;
         p.xij = xi - p.gather(x);
         p.r2 = p.xij.squaredNorm();
         p.inside = lane < static_cast<double>(count) && p.r2 < support2;
