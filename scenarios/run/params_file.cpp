@@ -18,6 +18,7 @@ nlohmann::json params_json(const ParamSet& params) {
 
 // Written with fmt, not toml++: toml++ 3.3 prints every double at 17 significant digits (0.05 as
 // 0.050000000000000003), where fmt's shortest form reads back to the same double and to a person.
+// (toml++'s std::to_chars path, TOML_FLOAT_CHARCONV, is compiled out of Debian's shared library.)
 std::string params_toml(const ParamSet& params) {
   std::string toml = fmt::format("# sphdrop parameters of a run of scene {}, every value as used.\n"
                                  "# Repeat it with: sphdrop run {} --config THIS_FILE\n", params.scene(), params.scene());
