@@ -1,7 +1,8 @@
 #pragma once
 // Pair evaluators: one pair's coefficient from (r², F = dW/dr / r, particle properties), no
-// loop inside. The stages multiply them by x_ij or v_ij and sum over neighbours. Each argument is
-// a double or a batch of 8 pairs (kernels/simd.hpp): i's properties are one value, j's a batch.
+// loop inside. The stages multiply them by x_ij or v_ij and sum over neighbours. They evaluate a
+// batch of 8 pairs at once (kernels/simd.hpp): i's properties are one double, j's and the pair's
+// a batch.
 #include "kernels/simd.hpp"
 
 namespace sph::engine {

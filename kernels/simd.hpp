@@ -5,10 +5,8 @@
 // are the same source for a double and a batch) and is on its way into the standard (C++26
 // std::simd). The width is fixed rather than native so that a pair loop sums its terms in the same
 // order whatever the instruction set: a portable and a native build give the same numbers.
-#include <algorithm>
 #include <array>
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <experimental/simd>
 #if defined(__AVX512F__)
@@ -30,8 +28,7 @@ inline Batch positive_part(Batch x) {
   return x;
 }
 
-// max(a, b) for a double and a batch alike.
-inline double larger(double a, double b) { return std::max(a, b); }
+// max(a, b), lane by lane.
 inline Batch larger(const Batch& a, const Batch& b) { return stdx::max(a, b); }
 
 // 1/√x for x > 0 by multiplications alone: a first guess from the bits of x (the 64-bit constant
@@ -57,12 +54,11 @@ inline double reciprocal_sqrt(double x) {
   return y;
 }
 
-// mask ? a : b, lane by lane; the bool form lets a term be written once for a double and a batch.
+// mask ? a : b, lane by lane.
 inline Batch select(const BatchMask& mask, Batch a, const Batch& b) {
   stdx::where(!mask, a) = b;
   return a;
 }
-inline double select(bool mask, double a, double b) { return mask ? a : b; }
 
 // The sum of the lanes in a fixed order, (0+1 + 2+3) + (4+5 + 6+7), independent of the ISA.
 inline double lane_sum(const Batch& b) {
