@@ -36,7 +36,6 @@ struct BatchVec {
     for (int d = 0; d < D; ++d) c[d] += b.c[d];
     return *this;
   }
-  friend BatchVec operator+(BatchVec a, const BatchVec& b) { return a += b; }
   friend BatchVec operator-(BatchVec a, const BatchVec& b) {
     for (int d = 0; d < D; ++d) a.c[d] -= b.c[d];
     return a;

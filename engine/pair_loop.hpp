@@ -86,7 +86,13 @@ struct Smallest {
 inline void accumulate(Smallest& acc, const BatchMask& mask, const Smallest& c) {
   stdx::where(mask, acc.value) = stdx::min(acc.value, c.value);
 }
-inline double lane_sum(const Smallest& acc) { return stdx::hmin(acc.value); }
+
+// A batch accumulator's value for i: the sum of its lanes, or their minimum for a Smallest.
+template <class Sum>
+inline auto reduce_lanes(const Sum& acc) {
+  return lane_sum(acc);
+}
+inline double reduce_lanes(const Smallest& acc) { return stdx::hmin(acc.value); }
 
 // flatten: the term and the SIMD library's helpers are inlined into the loop, so a batch stays in
 // registers.
@@ -107,22 +113,23 @@ template <int D, class Active, class Term, class Finish>
         Pairs<D> p;  // one batch's lifetime, so that it can live in registers
         p.i = i;
         const std::size_t count = std::min<std::size_t>(batch_lanes, neighbours.size() - k);
-        if (count == batch_lanes)
+        p.entry = first + k;
+        p.full = count == batch_lanes;
+        if (p.full)
           std::copy_n(neighbours.data() + k, batch_lanes, p.j.data());
         else
           for (std::size_t l = 0; l < batch_lanes; ++l) p.j[l] = neighbours[k + std::min(l, count - 1)];
-        p.entry = first + k;
-        p.full = count == batch_lanes;
         p.xij = xi - p.gather(x);
         p.r2 = p.xij.squaredNorm();
         p.inside = lane < static_cast<double>(count) && p.r2 < support2;
         if (stdx::none_of(p.inside)) continue;
-        p.inverse_r = kernels::reciprocal_sqrt(kernels::larger(p.r2, Batch(floor2)));
-        p.r = kernels::larger(p.r2, Batch(floor2)) * p.inverse_r;
+        const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
+        p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
+        p.r = floored_r2 * p.inverse_r;
         accumulate(acc, p.inside, term(std::as_const(p)));
       }
     }
-    finish(i, lane_sum(acc));
+    finish(i, reduce_lanes(acc));
   }
 }
 

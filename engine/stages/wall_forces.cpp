@@ -23,7 +23,7 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
       [&](const Pairs<D>& p) {
         const std::size_t i = p.i;
         const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
-        const Batch push_only_j = stdx::max(p.gather(pressure_over_density2), Batch(0.0));
+        const Batch push_only_j = kernels::positive_part(p.gather(pressure_over_density2));
         BatchVec<D> pressure_acceleration =
             pressure_term(mass_j, std::max(pressure_over_density2[i], 0.0), push_only_j, F) * p.xij;
         if (friction.alpha > 0)
