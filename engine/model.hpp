@@ -22,6 +22,7 @@ enum class EscapePolicy { Stop, Remove };
 // there is no W̃ loop and TensionKernel clips. docs/fast-impacts.md measures the three.
 enum class TaitTension { PressureKernel, Clipped, TensionKernel };
 enum class WallBoundary { Dynamic, Extrapolated };
+enum class DiffusionForm { Antuono, Fourtakas };
 
 struct Model {
   // Resolution (m).
@@ -37,9 +38,11 @@ struct Model {
   double eta2_factor = 0.01;  // η² = 0.01 h² (MODEL.md fact 4)
   double artificial_viscosity = 0.0;  // Monaghan's α; > 0 replaces the Morris term (dam break)
   TaitTension tait_tension = TaitTension::PressureKernel;
-  // δ-SPH density diffusion between fluid particles (Molteni & Colagrossi 2009, with the
-  // hydrostatic part removed as Fourtakas et al. 2019 do): δ, 0 = none.
+  // δ-SPH density diffusion between fluid particles (Molteni & Colagrossi 2009): δ, 0 = none, with
+  // the linear part of the density field left alone (Antuono et al. 2010, renormalised
+  // gradients) or only its hydrostatic part (Fourtakas et al. 2019); stages/density_diffusion.hpp.
   double density_diffusion = 0.0;
+  DiffusionForm diffusion_form = DiffusionForm::Antuono;
   // Monaghan's (2000) artificial stress where p < 0: ε, 0 = none (exponent n = 4, reference
   // spacing dx).
   double artificial_stress = 0.0;

@@ -9,6 +9,7 @@
 #include "stages/cohesion.hpp"
 #include "stages/continuity.hpp"
 #include "stages/density_diffusion.hpp"
+#include "stages/density_gradient.hpp"
 #include "stages/damping.hpp"
 #include "stages/equation_of_state.hpp"
 #include "stages/fluid_forces.hpp"
@@ -29,7 +30,7 @@ void Derivatives<D>::resize(std::size_t n) {
   pressure_over_density2.assign(n, 0.0);
   tension_over_density2.assign(n, 0.0);
   diffusion_rate.assign(n, 0.0);
-  for (auto* v : {&drag_normal, &shift, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
+  for (auto* v : {&density_gradient, &drag_normal, &shift, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
                   &adhesion_acceleration, &acceleration})
     v->assign(n, Vec<D>::Zero());
 }
@@ -229,15 +230,30 @@ void Simulation<D>::build_graph() {
     }
 
     if (model_.density_diffusion > 0.0) {
+      const bool renormalised = model_.diffusion_form == DiffusionForm::Antuono;
       const DensityDiffusion delta{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity,
                                    model_.eta2()};
+      std::vector<std::string> reads{"list", "kind", "position", "mass", "density"};
+      if (renormalised) {
+        graph_.add("density_gradient", [=, this] {
+          for_blocks(n, [&](IndexRange r) {
+            density_gradient<D>(r, list_, W, particles_.kind, particles_.position, particles_.mass, particles_.density,
+                                derivatives_.density_gradient);
+          });
+          check_finite("density_gradient", "density gradient", doubles(derivatives_.density_gradient), D);
+        }, {.reads = reads, .writes = {"density_gradient"}});
+        reads.push_back("density_gradient");
+      }
       graph_.add("density_diffusion", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           density_diffusion<D>(r, list_, W, delta, particles_.kind, particles_.position, particles_.mass,
-                               particles_.density, derivatives_.diffusion_rate);
+                               particles_.density,
+                               renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient)
+                                            : std::span<const Vec<D>>(),
+                               derivatives_.diffusion_rate);
         });
         check_finite("density_diffusion", "density rate", derivatives_.diffusion_rate, 1);
-      }, {.reads = {"list", "kind", "position", "mass", "density"}, .writes = {"diffusion_rate"}});
+      }, {.reads = reads, .writes = {"diffusion_rate"}});
       if (!kdk) {  // Verlet integrates the rate: add the diffusion to it
         graph_.add("add_density_diffusion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
@@ -433,6 +449,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"pressure_over_density2", {bytes(d.pressure_over_density2)}},
           {"tension_over_density2", {bytes(d.tension_over_density2)}},
           {"diffusion_rate", {bytes(d.diffusion_rate)}},
+          {"density_gradient", {bytes(d.density_gradient)}},
           {"drag_normal", {bytes(d.drag_normal)}},
           {"shift", {bytes(d.shift)}},
           {"fluid_acceleration", {bytes(d.fluid_acceleration)}},

@@ -27,6 +27,7 @@ struct Derivatives {
   std::vector<double> pressure_over_density2;  // p/ρ² per particle (m⁵/(kg s²)), for eq. 2
   std::vector<double> tension_over_density2;   // min(p, 0)/ρ², where the model routes or corrects tension
   std::vector<double> diffusion_rate;          // δ-SPH dρ/dt, kg/(m³ s), where the model diffuses density
+  std::vector<Vec<D>> density_gradient;     // δ-SPH's renormalised ⟨∇ρ⟩ (Antuono form), kg/m⁴
   std::vector<Vec<D>> drag_normal;          // the wall's unit normal, where the drag is tangential only
   std::vector<Vec<D>> shift;                // particle shifting's displacement at the end of the step, m
   std::vector<Vec<D>> fluid_acceleration;   // pressure + viscosity between fluid particles (+ g)
@@ -38,7 +39,7 @@ struct Derivatives {
   template <class F>
   void for_each_array(F&& f) {
     f(density_rate), f(drag_rate), f(pressure_over_density2), f(tension_over_density2), f(diffusion_rate),
-        f(drag_normal), f(shift), f(fluid_acceleration), f(wall_acceleration), f(cohesion_acceleration), f(adhesion_acceleration),
+        f(density_gradient), f(drag_normal), f(shift), f(fluid_acceleration), f(wall_acceleration), f(cohesion_acceleration), f(adhesion_acceleration),
         f(acceleration);
   }
 };

@@ -13,6 +13,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("tension_diagnostics", "false");
   p.define("tait_tension", "pressure-kernel");
   p.define("delta_sph", "0");
+  p.define("delta_sph_form", "antuono");
   p.define("artificial_stress", "0");
   p.define("shifting", "0");
   p.define("cfl", "0.2");
@@ -52,12 +53,13 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.tait_tension = tension == "clip" ? TaitTension::Clipped
                    : tension == "tension-kernel" ? TaitTension::TensionKernel : TaitTension::PressureKernel;
   m.density_diffusion = p.real("delta_sph");
+  m.diffusion_form = p.choice("delta_sph_form") == "fourtakas" ? DiffusionForm::Fourtakas : DiffusionForm::Antuono;
   m.artificial_stress = p.real("artificial_stress");
   m.shifting = p.real("shifting");
-  if (m.shifting > 0 && m.integrator != Integrator::KickDriftKick)
-    throw BadInput("parameter shifting > 0 needs integrator = kdk (the shift closes a kick-drift-kick step)");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
+  if (m.shifting > 0 && m.integrator != Integrator::KickDriftKick)
+    throw BadInput("parameter shifting > 0 needs integrator = kdk (the shift closes a kick-drift-kick step)");
   m.fixed_dt = p.real("dt");
   m.dt_floor = p.real("dt_floor") * m.cfl * m.h / m.c0;
   m.skin = p.real("skin") * res.dx;

@@ -48,6 +48,9 @@ std::vector<ParamSpec> make_registry() {
        "kernel (eq. 6), nowhere (clipped), or the cohesion kernel W~", 0, 0, false, false,
        {"pressure-kernel", "clip", "tension-kernel"}},
       {"delta_sph", T::Real, "", "delta-SPH density diffusion coefficient (0 = none; 0.1 is usual)", 0, 1},
+      {"delta_sph_form", T::Choice, "", "the density differences delta-SPH leaves alone: any linear field, through "
+       "renormalised gradients (Antuono 2010), or the hydrostatic one only (Fourtakas 2019)", 0, 0, false, false,
+       {"antuono", "fourtakas"}},
       {"artificial_stress", T::Real, "", "Monaghan's artificial stress epsilon where p < 0 (0 = none; 0.2 is usual)",
        0, 1},
       {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual)",

@@ -110,7 +110,11 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   undamped.emplace_back("damping_rate", "0");
   CHECK(graph_of<2>("laplace", undamped) == with(kdk_core, {"cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
+  // δ-SPH's Antuono form needs the renormalised density gradient first; Fourtakas's does not.
   CHECK(graph_of<2>("drop-on-wall", {{"delta_sph", "0.1"}}) ==
+        with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "density_gradient", "gravity",
+                        "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph", "0.1"}, {"delta_sph_form", "fourtakas"}}) ==
         with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"shifting", "2"}}) ==
         with(kdk_core, {"apply_shift", "cohesion", "gravity", "particle_shift", "wall_forces"}));

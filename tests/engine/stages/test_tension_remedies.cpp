@@ -88,7 +88,7 @@ TEST_CASE("tension kernel: the Tait tension adds to the cohesion through W~, -m 
   CHECK(routed[1][0] == doctest::Approx(-routed[0][0]));
 }
 
-TEST_CASE("density diffusion: the denser particle loses what the lighter gains, at the hand-computed rate") {
+TEST_CASE("density diffusion (Fourtakas form): the denser particle loses what the lighter gains, at the hand-computed rate") {
   const kernels::QuinticMod<3> W(h);
   const auto list = pair_list(true);
   const std::vector<Kind> kind{Kind::Fluid, Kind::Fluid};
@@ -96,7 +96,7 @@ TEST_CASE("density diffusion: the denser particle loses what the lighter gains, 
   const std::vector<double> mass{m, m}, rho{1000.0, 1010.0};
   const engine::DensityDiffusion delta{0.1, h, 10.0, 1000.0, 0.0, 0.01 * h * h};
   std::vector<double> rate(2);
-  engine::density_diffusion<3>({0, 2}, list, W, delta, kind, x, mass, rho, rate);
+  engine::density_diffusion<3>({0, 2}, list, W, delta, kind, x, mass, rho, {}, rate);
   const double r = 0.6 * dx, F = W.dW(r) / r;
   const double expected0 = 2 * 0.1 * h * 10.0 * (m / 1010.0) * 10.0 * (-F) * r * r / (r * r + delta.eta2);
   CHECK(rate[0] == doctest::Approx(expected0));
@@ -111,9 +111,9 @@ TEST_CASE("density diffusion: the denser particle loses what the lighter gains, 
   const std::vector<double> hydrostatic_rho{1000.0, 1000.0 + excess};
   const engine::DensityDiffusion with_gravity{0.1, h, c0, 1000.0, g, 0.01 * h * h};
   const engine::DensityDiffusion without_gravity{0.1, h, c0, 1000.0, 0.0, 0.01 * h * h};
-  engine::density_diffusion<3>({0, 2}, list, W, without_gravity, kind, stacked, mass, hydrostatic_rho, rate);
+  engine::density_diffusion<3>({0, 2}, list, W, without_gravity, kind, stacked, mass, hydrostatic_rho, {}, rate);
   const double plain = rate[0];
   REQUIRE(plain > 0.0);
-  engine::density_diffusion<3>({0, 2}, list, W, with_gravity, kind, stacked, mass, hydrostatic_rho, rate);
+  engine::density_diffusion<3>({0, 2}, list, W, with_gravity, kind, stacked, mass, hydrostatic_rho, {}, rate);
   CHECK(std::abs(rate[0]) < 1e-9 * plain);  // rounding of ρ0 g Δz / c0² against 1 kg/m³
 }

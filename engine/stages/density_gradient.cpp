@@ -1,0 +1,50 @@
+#include "density_gradient.hpp"
+
+#include <Eigen/Dense>
+#include <tuple>
+#include <utility>
+
+#include "engine/pair_loop.hpp"
+#include "instantiate.hpp"
+
+namespace sph::engine {
+
+namespace {
+// |det L| below this share of (tr L / D)^D: L is too close to singular to invert.
+constexpr double singular_share = 1e-3;
+}  // namespace
+
+template <int D, class Kernel>
+void density_gradient(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
+                      std::span<const Vec<D>> position, std::span<const double> mass,
+                      std::span<const double> density, std::span<Vec<D>> gradient) {
+  gather_pairs<D>(
+      range, list, Segment::FluidNear, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      [&](const Pairs<D>& p) {
+        const Batch density_j = p.gather(density);
+        const Batch weight = p.gather(mass) / density_j * gradient_factor(W, p);  // V_j F
+        // Σ V_j (ρ_j − ρ_i) F x_ij, and the columns of −Σ V_j F x_ij x_ijᵀ.
+        return [&]<std::size_t... d>(std::index_sequence<d...>) {
+          return std::tuple{(weight * (density_j - density[p.i])) * p.xij, ((-weight * p.xij[d]) * p.xij)...};
+        }(std::make_index_sequence<D>{});
+      },
+      [&](std::size_t i, const auto& sums) {
+        gradient[i] = Vec<D>::Zero();
+        if (kind[i] != Kind::Fluid) return;
+        Eigen::Matrix<double, D, D> L;
+        [&]<std::size_t... d>(std::index_sequence<d...>) {
+          ((L.col(d) = std::get<d + 1>(sums)), ...);
+        }(std::make_index_sequence<D>{});
+        const double scale = L.trace() / D;
+        if (!(scale > 0.0) || L.determinant() < singular_share * std::pow(scale, D)) return;
+        gradient[i] = L.ldlt().solve(std::get<0>(sums));
+      });
+}
+
+#define SPH_INSTANTIATE(D, K)                                                                                  \
+  template void density_gradient<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const Kind>,      \
+                                       std::span<const Vec<D>>, std::span<const double>, std::span<const double>, \
+                                       std::span<Vec<D>>);
+SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
+
+}  // namespace sph::engine

@@ -1,0 +1,96 @@
+// δ-SPH's Antuono form (engine/stages/density_gradient, density_diffusion): the renormalised
+// gradient is exact for a linear density, also where a free surface cuts the kernel, and the
+// diffusion then leaves a linear density alone, which the Fourtakas form without gravity does not.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/stages/density_diffusion.hpp"
+#include "engine/stages/density_gradient.hpp"
+#include "kernels/quintic_mod.hpp"
+
+using namespace sph;
+using engine::Kind;
+using engine::Vec;
+
+namespace {
+constexpr double dx = 1e-4, h = 2 * dx;  // m
+const Vec<2> slope(3e4, -5e4);           // kg/m⁴: 3 and 5 kg/m³ per mm
+
+// A square lattice of fluid below a free surface at y = 0, and each particle's fluid partners
+// within the kernel's support, found by brute force.
+struct Patch {
+  std::vector<Vec<2>> x;
+  std::vector<Kind> kind;
+  std::vector<double> mass, density;
+  engine::NeighbourList list;
+  explicit Patch(double support) {
+    for (int row = 0; row < 7; ++row)
+      for (int col = 0; col < 13; ++col) x.emplace_back(col * dx, -row * dx);
+    const std::size_t n = x.size();
+    kind.assign(n, Kind::Fluid);
+    for (const auto& xi : x) {
+      density.push_back(1000.0 + slope.dot(xi));
+      mass.push_back(1000.0 * dx * dx);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t begin = list.index.size();
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && (x[i] - x[j]).norm() < support) list.index.push_back(static_cast<std::uint32_t>(j));
+      list.rows.push_back({begin, begin, list.index.size(), list.index.size()});
+    }
+  }
+  std::size_t at(int row, int col) const { return static_cast<std::size_t>(row * 13 + col); }
+};
+}  // namespace
+
+TEST_CASE("renormalised density gradient: exact for a linear density, inside and at a free surface") {
+  const kernels::QuinticMod<2> W(h);
+  const Patch patch(W.support());
+  std::vector<Vec<2>> gradient(patch.x.size());
+  engine::density_gradient<2>({0, patch.x.size()}, patch.list, W, patch.kind, patch.x, patch.mass, patch.density,
+                              gradient);
+  // L renormalises for whatever neighbours a particle has, so only rounding is left (relative to
+  // |∇ρ| ≈ 6e4 kg/m⁴, against sums of terms ~ρ/h ≈ 5e6): 1e-9 is far above it, far below any error
+  // of the plain SPH gradient (which misses half the kernel at the surface: tens of percent).
+  for (const auto i : {patch.at(3, 6), patch.at(0, 6), patch.at(0, 0), patch.at(6, 12)}) {
+    CAPTURE(i);
+    CHECK((gradient[i] - slope).norm() < 1e-9 * slope.norm());
+  }
+}
+
+TEST_CASE("renormalised density gradient: a particle with one partner gets none") {
+  const kernels::QuinticMod<2> W(h);
+  engine::NeighbourList list;
+  list.index = {1, 0};
+  for (std::uint64_t i = 0; i < 2; ++i) list.rows.push_back({i, i, i + 1, i + 1});
+  const std::vector<Kind> kind{Kind::Fluid, Kind::Fluid};
+  const std::vector<Vec<2>> x{Vec<2>(0, 0), Vec<2>(dx, 0)};
+  const std::vector<double> mass{1e-5, 1e-5}, rho{1000.0, 1001.0};
+  std::vector<Vec<2>> gradient(2, Vec<2>(1, 1));
+  engine::density_gradient<2>({0, 2}, list, W, kind, x, mass, rho, gradient);  // L has rank 1
+  CHECK(gradient[0] == Vec<2>::Zero());
+  CHECK(gradient[1] == Vec<2>::Zero());
+}
+
+TEST_CASE("density diffusion, Antuono form: a linear density is left alone, also at the surface") {
+  const kernels::QuinticMod<2> W(h);
+  const Patch patch(W.support());
+  const std::size_t n = patch.x.size();
+  std::vector<Vec<2>> gradient(n);
+  engine::density_gradient<2>({0, n}, patch.list, W, patch.kind, patch.x, patch.mass, patch.density, gradient);
+  const engine::DensityDiffusion delta{0.1, h, 20.0, 1000.0, 0.0, 0.01 * h * h};
+  std::vector<double> antuono(n), fourtakas(n);
+  engine::density_diffusion<2>({0, n}, patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density,
+                               gradient, antuono);
+  engine::density_diffusion<2>({0, n}, patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density, {},
+                               fourtakas);
+  // At the surface the Fourtakas form (no gravity here) sees the one-sided difference of a linear
+  // field and diffuses it; the Antuono form takes the linear part out of every pair.
+  const std::size_t surface = patch.at(0, 6);
+  REQUIRE(std::abs(fourtakas[surface]) > 1.0);  // kg/(m³ s)
+  for (std::size_t i = 0; i < n; ++i) {
+    CAPTURE(i);
+    CHECK(std::abs(antuono[i]) < 1e-8 * std::abs(fourtakas[surface]));
+  }
+}
