@@ -71,7 +71,13 @@ add_dependencies(sph_engine sph_layers)
 file(GLOB SPH_SCENARIO_SOURCES CONFIGURE_DEPENDS scenarios/*.cpp scenarios/probes/*.cpp scenarios/scenes/*.cpp
      scenarios/run/*.cpp scenarios/updaters/*.cpp scenarios/writers/*.cpp)
 add_library(sph_scenarios STATIC ${SPH_SCENARIO_SOURCES})
-target_link_libraries(sph_scenarios PUBLIC sph_engine tomlplusplus::tomlplusplus)
+# toml++ header-only, with its std::to_chars float printer (compiled out of Debian's shared
+# library, which prints 0.05 as 0.050000000000000003): params.toml stays readable.
+add_library(sph_toml INTERFACE)
+target_include_directories(sph_toml INTERFACE
+                           $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(sph_toml INTERFACE TOML_HEADER_ONLY=1 TOML_FLOAT_CHARCONV=1)
+target_link_libraries(sph_scenarios PUBLIC sph_engine sph_toml)
 
 # app/: the commands of the CLI and the multi-run commands (calibrate, sweep, study, plan, collect).
 file(GLOB SPH_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp app/cli/*.cpp app/studies/*.cpp)

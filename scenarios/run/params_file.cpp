@@ -2,6 +2,9 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <sstream>
+#include <toml++/toml.h>
+
 namespace sph::scenarios {
 
 nlohmann::json params_json(const ParamSet& params) {
@@ -16,18 +19,23 @@ nlohmann::json params_json(const ParamSet& params) {
   return j;
 }
 
-// Written with fmt, not toml++: toml++ 3.3 prints every double at 17 significant digits (0.05 as
-// 0.050000000000000003), where fmt's shortest form reads back to the same double and to a person.
-// (toml++'s std::to_chars path, TOML_FLOAT_CHARCONV, is compiled out of Debian's shared library.)
+// Doubles are printed in their shortest round-trip form (0.05, not 0.050000000000000003): toml++
+// is compiled header-only with TOML_FLOAT_CHARCONV (CMakeLists.txt), since Debian's shared library
+// has that std::to_chars path compiled out.
 std::string params_toml(const ParamSet& params) {
-  std::string toml = fmt::format("# sphdrop parameters of a run of scene {}, every value as used.\n"
-                                 "# Repeat it with: sphdrop run {} --config THIS_FILE\n", params.scene(), params.scene());
+  toml::table table;
   for (const auto& [name, value] : params.values()) {
     const ParamSpec* spec = find_parameter(name);
-    if (spec->type == ParamType::Choice || value == "auto") toml += fmt::format("{} = \"{}\"\n", name, value);
-    else toml += fmt::format("{} = {}\n", name, value);
+    if (spec->type == ParamType::Choice || value == "auto") table.insert(name, value);
+    else if (spec->type == ParamType::Flag) table.insert(name, params.flag(name));
+    else if (spec->type == ParamType::Integer) table.insert(name, params.integer(name));
+    else table.insert(name, params.real(name));
   }
-  return toml;
+  std::ostringstream toml;
+  toml << fmt::format("# sphdrop parameters of a run of scene {}, every value as used.\n"
+                      "# Repeat it with: sphdrop run {} --config THIS_FILE\n", params.scene(), params.scene())
+       << table << "\n";
+  return toml.str();
 }
 
 }  // namespace sph::scenarios
