@@ -12,7 +12,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("cohesion_form", "cancelled");
   p.define("tension_diagnostics", "false");
   p.define("tait_tension", "pressure-kernel");
-  p.define("delta_sph", "0");
+  p.define("delta_sph", fmt::format("{:g}", d.delta_sph));
   p.define("delta_sph_form", "antuono");
   p.define("artificial_stress", "0");
   p.define("shifting", "0");

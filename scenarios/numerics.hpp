@@ -11,7 +11,15 @@ struct NumericsDefaults {
   double dx;            // m
   double t_end;         // s
   double sample_every;  // s
+  double delta_sph = 0.0;
 };
+
+// δ-SPH in the Antuono form for every scene of a drop with cohesion (docs/fast-impacts.md): it
+// takes the particle-scale noise of a fast impact to 5.5% of its kinetic energy (28% without) and
+// lets the We 27.5 sheet spread to the experiment's 1.756 (1.577 without), and it leaves σ as
+// it was to 2% (3D oscillation period +2.0%, 2D +0.15%). The lattice (a kernel test) and the dam
+// break (DualSPHysics' setup as validated) keep none.
+inline constexpr double drop_delta_sph = 0.1;
 
 // h/dx = 2.0 in 2D and 3D. Measured (README, "Surface tension"): at h/dx = 1.3 a 2D drop jams
 // into a soft solid (a mode-2 oscillation sticks at its largest deformation), and a 3D drop's

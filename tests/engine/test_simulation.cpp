@@ -90,43 +90,51 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     for (auto e : extra) v.push_back(e);
     return sorted(v);
   };
+  // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first).
+  auto drop = [&](std::initializer_list<const char*> extra) {
+    auto v = with(kdk_core, extra);
+    for (auto e : {"apply_density_diffusion", "density_diffusion", "density_gradient"}) v.push_back(e);
+    return sorted(v);
+  };
   // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
-  CHECK(graph_of<2>("still-drop", {}) == with(kdk_core, {"cohesion"}));
-  // Without surface tension there is no cohesion stage either.
-  CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == sorted(kdk_core));
+  CHECK(graph_of<2>("still-drop", {}) == drop({"cohesion"}));
+  // Without surface tension there is no cohesion stage either; without δ-SPH no diffusion.
+  CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == drop({}));
+  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}}) == with(kdk_core, {"cohesion"}));
   // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
   CHECK(graph_of<2>("still-drop", {{"tension_diagnostics", "true"}}) ==
-        with(kdk_core, {"cohesion", "tension_density"}));
+        drop({"cohesion", "tension_density"}));
   // On a wall under gravity: wall and gravity stages; adhesion only when switched on.
-  CHECK(graph_of<2>("drop-on-wall", {}) == with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {}) == drop({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<3>("drop-on-wall", {{"adhesion", "0.5"}}) ==
-        with(kdk_core, {"adhesion", "cohesion", "gravity", "wall_forces"}));
+        drop({"adhesion", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"gravity", "0"}}) ==
-        with(kdk_core, {"cohesion", "wall_forces"}));
+        drop({"cohesion", "wall_forces"}));
   // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
   const test::Overrides laplace{{"dx", "0.08e-3"}};
-  CHECK(graph_of<2>("laplace", laplace) == with(kdk_core, {"cohesion", "damping", "tension_density"}));
+  CHECK(graph_of<2>("laplace", laplace) == drop({"cohesion", "damping", "tension_density"}));
   auto undamped = laplace;
   undamped.emplace_back("damping_rate", "0");
-  CHECK(graph_of<2>("laplace", undamped) == with(kdk_core, {"cohesion", "tension_density"}));
+  CHECK(graph_of<2>("laplace", undamped) == drop({"cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
-  // δ-SPH's Antuono form needs the renormalised density gradient first; Fourtakas's does not.
-  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph", "0.1"}}) ==
-        with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "density_gradient", "gravity",
-                        "wall_forces"}));
-  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph", "0.1"}, {"delta_sph_form", "fourtakas"}}) ==
+  // δ-SPH's Fourtakas form needs no gradient.
+  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}}) ==
         with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"shifting", "2"}}) ==
-        with(kdk_core, {"apply_shift", "cohesion", "gravity", "particle_shift", "wall_forces"}));
+        drop({"apply_shift", "cohesion", "gravity", "particle_shift", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
-        with(kdk_core, {"cohesion", "gravity", "wall_forces", "wall_pressure"}));
+        drop({"cohesion", "gravity", "wall_forces", "wall_pressure"}));
   CHECK(graph_of<2>("drop-on-wall", {{"tait_tension", "clip"}, {"artificial_stress", "0.2"},
                                      {"wall_friction", "tangential"}}) ==
-        with(kdk_core, {"cohesion", "gravity", "wall_forces"}));
+        drop({"cohesion", "gravity", "wall_forces"}));
   // The Verlet graph has one update stage and no density drift stage.
-  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
+  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}}) ==
         sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
                 "time_step", "verlet_update"}));
+  // Verlet integrates the diffusion as part of the density rate.
+  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
+        sorted({"accelerations", "add_density_diffusion", "cohesion", "continuity", "density_diffusion",
+                "density_gradient", "equation_of_state", "fluid_forces", "neighbours", "time_step", "verlet_update"}));
 }
 
 TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, Vec<3>) {

@@ -6,7 +6,9 @@
 // pair loops went to 8-lane SIMD batches, which sum each particle's neighbours in another order,
 // and |x_ij| and 1/|x_ij| now come from a Newton reciprocal square root (kernels/simd.hpp, within
 // 1.5 ulp) instead of sqrt and a division: φ_max moved by 3.5e-12 in 2D and 2e-16 in 3D, the
-// checksums changed, the step counts did not.
+// checksums changed, the step counts did not. δ-SPH (Antuono form, δ = 0.1) became the drop
+// scenes' default (docs/fast-impacts.md): a physics change, so every value moved: 2D φ_max
+// 1.6313 → 1.6617 (+1.9%), 1691 → 1686 steps; 3D φ_max 1.3466 → 1.3578 (+0.8%), 547 → 546 steps.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -24,20 +26,20 @@ nlohmann::json run_impact(int dim, const char* dx) {
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6312931719770705).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.551544843808041).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 1691);
-  CHECK(s["checksum"].get<std::string>() == "16f8d66490899569");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9598368776195498).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6617058451582456).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.5498267224726345).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 1686);
+  CHECK(s["checksum"].get<std::string>() == "c8a96e881c56d325");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9667742024419517).epsilon(1e-12));
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.346627432426305).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.8980099966341393).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 547);
-  CHECK(s["checksum"].get<std::string>() == "11ee3d5f84cf1bb7");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4225402938286051).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.3577894200983418).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.948558546646241).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 546);
+  CHECK(s["checksum"].get<std::string>() == "57cef742d7778f61");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4164500708469714).epsilon(1e-12));
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
