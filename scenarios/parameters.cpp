@@ -174,7 +174,14 @@ void ParamSet::define(std::string_view name, std::string_view default_value) {
   if (!spec) throw std::logic_error(fmt::format("scene defines unregistered parameter {}", name));
   if (auto error = check_value(*spec, default_value); !error.empty())
     throw std::logic_error("scene default: " + error);
-  values_[std::string(name)] = std::string(default_value);
+  store(*spec, default_value);
+}
+
+void ParamSet::store(const ParamSpec& spec, std::string_view text) {
+  ParamValue v{&spec, std::string(text)};
+  v.is_auto = text == "auto";
+  if ((spec.type == ParamType::Real || spec.type == ParamType::Integer) && !v.is_auto) parse_number(text, v.number);
+  values_.insert_or_assign(std::string(spec.name), std::move(v));
 }
 
 void ParamSet::set(std::string_view name, std::string_view value) {
@@ -184,31 +191,31 @@ void ParamSet::set(std::string_view name, std::string_view value) {
   if (!has(name))
     throw BadInput(fmt::format("parameter {} does not apply to scene {}", name, scene_));
   if (auto error = check_value(*spec, value); !error.empty()) throw BadInput(error);
-  values_[std::string(name)] = std::string(value);
+  store(*spec, value);
 }
 
-void ParamSet::resolve(std::string_view name, double value) {
-  values_[std::string(name)] = fmt::format("{:.17g}", value);
+void ParamSet::resolve(std::string_view name, double number) {
+  store(*value(name).spec, fmt::format("{:.17g}", number));
 }
 
-const std::string& ParamSet::text(std::string_view name) const {
-  const auto it = values_.find(std::string(name));
+const ParamValue& ParamSet::value(std::string_view name) const {
+  const auto it = values_.find(name);
   if (it == values_.end()) throw std::logic_error(fmt::format("scene reads undefined parameter {}", name));
   return it->second;
 }
 
-bool ParamSet::is_auto(std::string_view name) const { return text(name) == "auto"; }
+bool ParamSet::is_auto(std::string_view name) const { return value(name).is_auto; }
 
 double ParamSet::real(std::string_view name) const {
-  double x;
-  if (!parse_number(text(name), x))
-    throw std::logic_error(fmt::format("parameter {} = {} read as a number", name, text(name)));
-  return x;
+  const ParamValue& v = value(name);
+  if (v.is_auto || (v.spec->type != ParamType::Real && v.spec->type != ParamType::Integer))
+    throw std::logic_error(fmt::format("parameter {} = {} read as a number", name, v.text));
+  return v.number;
 }
 
 long ParamSet::integer(std::string_view name) const { return static_cast<long>(real(name)); }
-std::string ParamSet::choice(std::string_view name) const { return text(name); }
-bool ParamSet::flag(std::string_view name) const { return text(name) == "true"; }
+std::string ParamSet::choice(std::string_view name) const { return value(name).text; }
+bool ParamSet::flag(std::string_view name) const { return value(name).text == "true"; }
 
 std::pair<std::string, std::string> split_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');

@@ -32,8 +32,17 @@ const ParamSpec* find_parameter(std::string_view name);
 // The registered key closest to `name` (edit distance), for "did you mean" hints.
 std::string closest_parameter(std::string_view name);
 
+// One parameter's value: the text as given (for params.toml and the summary), and the number it
+// was parsed into once, when it was checked.
+struct ParamValue {
+  const ParamSpec* spec;
+  std::string text;
+  double number = 0.0;  // Real and Integer, unless "auto"
+  bool is_auto = false;
+};
+
 // The parameters of one run: the keys a scene uses, each with its default, then the user's
-// overrides. Values are kept as text exactly as given (and re-checked on every read).
+// overrides, each checked and parsed when it is given.
 class ParamSet {
  public:
   explicit ParamSet(std::string scene = {}) : scene_(std::move(scene)) {}
@@ -45,20 +54,21 @@ class ParamSet {
   // Records the value a scene derived for an "auto" parameter, for the summary.
   void resolve(std::string_view name, double value);
 
-  bool has(std::string_view name) const { return values_.count(std::string(name)) > 0; }
+  bool has(std::string_view name) const { return values_.find(name) != values_.end(); }
   bool is_auto(std::string_view name) const;
   double real(std::string_view name) const;
   long integer(std::string_view name) const;
   std::string choice(std::string_view name) const;
   bool flag(std::string_view name) const;
 
-  const std::map<std::string, std::string>& values() const { return values_; }
+  const std::map<std::string, ParamValue, std::less<>>& values() const { return values_; }
   const std::string& scene() const { return scene_; }
 
  private:
-  const std::string& text(std::string_view name) const;
+  const ParamValue& value(std::string_view name) const;
+  void store(const ParamSpec& spec, std::string_view text);
   std::string scene_;
-  std::map<std::string, std::string> values_;
+  std::map<std::string, ParamValue, std::less<>> values_;
 };
 
 // Parses "KEY=VALUE".

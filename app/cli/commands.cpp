@@ -113,7 +113,7 @@ studies::StudyOptions study_options(const CommonOptions& options, const std::str
   study.calibrations = options.calibrations.empty() ? "" : std::filesystem::absolute(options.calibrations);
   const scenarios::ParamSet defaults = request.scene->parameters(request.dim);
   for (const auto& [key, value] : request.params.values())
-    if (!defaults.has(key) || defaults.values().at(key) != value) study.common.emplace_back(key, value);
+    if (!defaults.has(key) || defaults.values().at(key).text != value.text) study.common.emplace_back(key, value.text);
   return study;
 }
 

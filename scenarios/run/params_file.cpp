@@ -10,9 +10,9 @@ namespace sph::scenarios {
 nlohmann::json params_json(const ParamSet& params) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, value] : params.values()) {
-    const ParamSpec* spec = find_parameter(name);
-    if (spec->type == ParamType::Choice || value == "auto") j[name] = value;
-    else if (spec->type == ParamType::Flag) j[name] = value == "true";
+    const ParamSpec* spec = value.spec;
+    if (spec->type == ParamType::Choice || value.is_auto) j[name] = value.text;
+    else if (spec->type == ParamType::Flag) j[name] = params.flag(name);
     else if (spec->type == ParamType::Integer) j[name] = params.integer(name);
     else j[name] = params.real(name);
   }
@@ -25,8 +25,8 @@ nlohmann::json params_json(const ParamSet& params) {
 std::string params_toml(const ParamSet& params) {
   toml::table table;
   for (const auto& [name, value] : params.values()) {
-    const ParamSpec* spec = find_parameter(name);
-    if (spec->type == ParamType::Choice || value == "auto") table.insert(name, value);
+    const ParamSpec* spec = value.spec;
+    if (spec->type == ParamType::Choice || value.is_auto) table.insert(name, value.text);
     else if (spec->type == ParamType::Flag) table.insert(name, params.flag(name));
     else if (spec->type == ParamType::Integer) table.insert(name, params.integer(name));
     else table.insert(name, params.real(name));
