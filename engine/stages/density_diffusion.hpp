@@ -12,8 +12,9 @@
 //    lowers its effective σ by 7% (docs/fast-impacts.md).
 // The diffusion erodes the density memory a particle carries (the kernel-mass deficit it keeps
 // after leaving the bulk) and acoustic noise; the wall takes no part. An empty `density_gradient`
-// selects Fourtakas's form. `apply_density_diffusion` adds factor × D_i to a fluid particle's target (the density, with factor Δt, after a kick-drift-kick step's last
-// density reader; the density rate, with factor 1, under Verlet).
+// selects Fourtakas's form. `apply_density_diffusion` adds factor × D_i to a fluid particle's
+// target (the density, with factor Δt, after a kick-drift-kick step's last density reader; the
+// density rate, with factor 1, under Verlet).
 #include <span>
 
 #include "engine/neighbour_list.hpp"

@@ -1,6 +1,7 @@
 #include "density_gradient.hpp"
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <tuple>
 #include <utility>
 
