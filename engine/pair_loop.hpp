@@ -13,6 +13,7 @@
 // the support are masked out here, not in the term. `finish(i, sum)` stores the result (a double,
 // a Vec<D> or a tuple of them).
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -74,10 +75,6 @@ inline void accumulate(std::tuple<Parts...>& acc, const BatchMask& mask, const s
     (accumulate(std::get<n>(acc), mask, std::get<n>(c)), ...);
   }(std::index_sequence_for<Parts...>{});
 }
-template <class... Parts>
-inline auto lane_sum(const std::tuple<Parts...>& acc) {
-  return std::apply([](const auto&... part) { return std::tuple{lane_sum(part)...}; }, acc);
-}
 
 // A contribution combined by minimum instead of sum (the nearest partner, say); +∞ where none.
 struct Smallest {
@@ -87,12 +84,37 @@ inline void accumulate(Smallest& acc, const BatchMask& mask, const Smallest& c) 
   stdx::where(mask, acc.value) = stdx::min(acc.value, c.value);
 }
 
-// A batch accumulator's value for i: the sum of its lanes, or their minimum for a Smallest.
+// A contribution counted into `Bins` bins (a radial distribution, say): the term sets `bin`, each
+// lane's bin index; indices outside [0, Bins) are not counted. The accumulator's `count` holds
+// the counts, and i's value is that array.
+template <std::size_t Bins>
+struct Histogram {
+  Batch bin = Batch(-1.0);
+  std::array<double, Bins> count{};
+};
+template <std::size_t Bins>
+inline void accumulate(Histogram<Bins>& acc, const BatchMask& mask, const Histogram<Bins>& c) {
+  for (std::size_t l = 0; l < batch_lanes; ++l) {
+    const double b = c.bin[l];
+    if (mask[l] && b >= 0.0 && b < static_cast<double>(Bins)) acc.count[static_cast<std::size_t>(b)] += 1.0;
+  }
+}
+
+// A batch accumulator's value for i: the sum of its lanes, their minimum for a Smallest, the
+// counts of a Histogram, each part's for a tuple.
 template <class Sum>
 inline auto reduce_lanes(const Sum& acc) {
   return lane_sum(acc);
 }
 inline double reduce_lanes(const Smallest& acc) { return stdx::hmin(acc.value); }
+template <std::size_t Bins>
+inline const std::array<double, Bins>& reduce_lanes(const Histogram<Bins>& acc) {
+  return acc.count;
+}
+template <class... Parts>
+inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
+  return std::apply([](const auto&... part) { return std::tuple{reduce_lanes(part)...}; }, acc);
+}
 
 // flatten: the term and the SIMD library's helpers are inlined into the loop, so a batch stays in
 // registers.

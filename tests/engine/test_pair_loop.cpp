@@ -82,3 +82,26 @@ TEST_CASE("pair loop: a Smallest contribution gives the minimum over the pairs i
   CHECK(nearest[1] == doctest::Approx(-0.01).epsilon(1e-15));
   CHECK(nearest[2] == std::numeric_limits<double>::infinity());
 }
+
+TEST_CASE("pair loop: a Histogram counts the pairs inside by bin, beside a Smallest in a tuple") {
+  Setup s(13);
+  std::array<double, 4> bins{};
+  double nearest = 0.0;
+  gather_pairs<2>(
+      IndexRange{0, 1}, s.list, Segment::FluidNear, 1.05, std::span<const Vec<2>>(s.x), every_particle,
+      // Bins of width 0.25 in r: r = 0.1, 0.2 → 0; 0.3, 0.4 → 1; 0.5 … 0.7 → 2; 0.8, 0.9 → 3. r = 1.0,
+      // inside the support, falls in bin 4, past the last; r past the support (1.1 … 1.3) is not counted.
+      [](const Pairs<2>& p) {
+        Histogram<4> h;
+        h.bin = stdx::floor(p.r * 4.0 + 1e-9);
+        return std::tuple{Smallest{p.r}, h};
+      },
+      [&](std::size_t, const std::tuple<double, std::array<double, 4>>& t) {
+        nearest = std::get<0>(t), bins = std::get<1>(t);
+      });
+  CHECK(nearest == doctest::Approx(0.1).epsilon(1e-14));
+  CHECK(bins[0] == 2);
+  CHECK(bins[1] == 2);
+  CHECK(bins[2] == 3);
+  CHECK(bins[3] == 2);
+}
