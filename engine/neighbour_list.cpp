@@ -31,7 +31,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
     blk.index.clear();
     for (std::size_t i = first; i < last; ++i) {
       auto& row = blk.rows[i - first];
-      row.begin = row.fluid_begin = row.wide_begin = row.end = blk.index.size();
+      row.begin = row.fluid_begin = row.wide_begin = row.end = row.upper_begin = row.upper_end = blk.index.size();
       if (kind[i] == Kind::Removed) continue;
       found.clear();
       // A wall row holds narrow partners only: its query need not reach the wide radius (in 3D
@@ -40,13 +40,22 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       if (kind[i] == Kind::Fluid)
         for (const auto& [j, d2] : found)
           if (kind[j] == Kind::Wall && d2 < narrow2) blk.index.push_back(j);
-      row.fluid_begin = blk.index.size();
-      for (const auto& [j, d2] : found)
-        if (kind[j] == Kind::Fluid && d2 < narrow2) blk.index.push_back(j);
-      row.wide_begin = blk.index.size();
-      if (kind[i] == Kind::Fluid && wide_radius > narrow_radius)
+      // Fluid partners: near ones with j < i, then j > i, then wide ones with j > i, then j < i.
+      const auto take = [&](bool near, bool upper) {
         for (const auto& [j, d2] : found)
-          if (kind[j] == Kind::Fluid && d2 >= narrow2) blk.index.push_back(j);
+          if (kind[j] == Kind::Fluid && (d2 < narrow2) == near && (j > i) == upper) blk.index.push_back(j);
+      };
+      row.fluid_begin = blk.index.size();
+      take(true, false);
+      row.upper_begin = blk.index.size();
+      take(true, true);
+      row.wide_begin = row.upper_end = blk.index.size();
+      if (kind[i] == Kind::Fluid && wide_radius > narrow_radius) {
+        take(false, true);
+        row.upper_end = blk.index.size();
+        take(false, false);
+      }
+      if (kind[i] != Kind::Fluid) row.upper_begin = row.upper_end = row.wide_begin;
       row.end = blk.index.size();
     }
   });
@@ -62,7 +71,8 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
     std::copy(local[b].index.begin(), local[b].index.end(), out.index.begin() + static_cast<std::ptrdiff_t>(base));
     for (std::size_t k = 0; k < local[b].rows.size(); ++k) {
       auto r = local[b].rows[k];
-      out.rows[b * block_size + k] = {r.begin + base, r.fluid_begin + base, r.wide_begin + base, r.end + base};
+      out.rows[b * block_size + k] = {r.begin + base,       r.fluid_begin + base, r.wide_begin + base,
+                                      r.end + base,         r.upper_begin + base, r.upper_end + base};
     }
   });
 }

@@ -1,11 +1,12 @@
 #pragma once
 // The one neighbour loop every pairwise stage runs on. It gathers into particle i only (no
-// atomics, no write to j), so the result does not depend on how the range was split between
-// threads. It takes i's neighbour-list segment in batches of 8 (kernels/simd.hpp): x_j gathered,
-// r² and the support test lane by lane, |x_ij| and 1/|x_ij| from one Newton reciprocal square
-// root (no sqrt, no division), and the term evaluated once for the whole batch. Lane l
-// sums the entries l, l+8, l+16, … and the lanes are added in a fixed order at the end, so the sum
-// is the same on every instruction set and thread count.
+// atomics, no write to j; exchange_pairs below builds the once-per-pair form on it), so the
+// result does not depend on how the range was split between threads. It takes i's neighbour-list
+// segment in batches of 8 (kernels/simd.hpp): x_j gathered, r² and the support test lane by lane,
+// |x_ij| and 1/|x_ij| from one Newton reciprocal square root (no sqrt, no division), and the term
+// evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
+// added in a fixed order at the end, so the sum is the same on every instruction set and thread
+// count.
 //
 // A pair term is a small callable (const Pairs<D>&) -> contribution, written for batches: it
 // reads j's fields through `p.gather`, holds no loop, and returns its contribution to i (a Batch,
@@ -22,6 +23,7 @@
 #include <utility>
 
 #include "batch_vec.hpp"
+#include "fixed_point_sum.hpp"
 #include "neighbour_list.hpp"
 
 namespace sph::engine {
@@ -153,6 +155,27 @@ template <int D, class Active, class Term, class Finish>
     }
     finish(i, reduce_lanes(acc));
   }
+}
+
+// The same loop once per pair, for a term whose two halves are known together (an
+// attraction: f_ji follows from f_ij). Over i's partners j > i only (`upper`, the half segment
+// of neighbour_list.hpp) the term returns {to i, to j}; i's part is summed in the batch order of
+// gather_pairs, j's part is scattered, and both land in `sums` (fixed point, so the result does
+// not depend on which thread adds what, or in which order). Collect `sums` after every range has
+// run. Half the pairs of the full list, for one scattered add per pair.
+template <int D, class Active, class Term>
+[[gnu::flatten]] inline void exchange_pairs(IndexRange range, const NeighbourList& list, Segment upper, double support,
+                                            std::span<const Vec<D>> x, Active&& active, Term&& term,
+                                            FixedPointSum<D>& sums) {
+  auto& part = sums.local();
+  gather_pairs<D>(
+      range, list, upper, support, x, active,
+      [&](const Pairs<D>& p) {
+        const auto [to_i, to_j] = term(p);
+        sums.scatter(part, p.j, p.inside, to_j);
+        return to_i;
+      },
+      [&](std::size_t i, const Vec<D>& to_i) { sums.add(part, i, to_i); });
 }
 
 // dW(r)/r, the factor that turns x_ij into ∇_i W_ij. Coincident particles (r = 0, x_ij = 0)

@@ -332,12 +332,22 @@ void Simulation<D>::build_graph() {
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
         }, {.reads = reads, .writes = {"cohesion_acceleration"}});
-      } else {
+      } else if (routed_tension) {
         graph_.add("cohesion", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             cohesion<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass, routed(),
                         derivatives_.cohesion_acceleration);
           });
+          check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
+        }, {.reads = reads, .writes = {"cohesion_acceleration"}});
+      } else {  // each pair once (stages/cohesion.hpp), half the work of the full list
+        graph_.add("cohesion", [=, this] {
+          cohesion_sums_.reset(n, cohesion_sum_bound<D>(list_, W_tension, k, particles_.kind, particles_.mass));
+          for_blocks(n, [&](IndexRange r) {
+            cohesion_once_per_pair<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass,
+                                      cohesion_sums_);
+          });
+          for_blocks(n, [&](IndexRange r) { cohesion_sums_.collect(r, derivatives_.cohesion_acceleration); });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
         }, {.reads = reads, .writes = {"cohesion_acceleration"}});
       }

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "fixed_point_sum.hpp"
 #include "io/binary_stream.hpp"
 #include "model.hpp"
 #include "neighbour_rebuild.hpp"
@@ -92,6 +93,7 @@ class Simulation {
   NeighbourList list_;
   NeighbourRebuild<D> rebuild_;
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
+  FixedPointSum<D> cohesion_sums_;   // the cohesion stage's once-per-pair sums
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;

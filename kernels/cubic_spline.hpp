@@ -36,6 +36,8 @@ struct CubicSpline {
     const T R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);
     return -alpha * inv_h * 0.5 * (a * a - 4.0 * b * b);
   }
+  // max |dW/dr|: |dW/dR| = α (2R − 3R²/2) on R < 1 peaks at R = 2/3 with 2α/3 (and is α/2 at R = 1).
+  double max_abs_dW() const { return alpha * inv_h * (2.0 / 3.0); }
   template <class T>
   T d2W(T r) const {
     const T R = r * inv_h, a = positive_part(2.0 - R), b = positive_part(1.0 - R);

@@ -1,5 +1,9 @@
 #include "cohesion.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <utility>
+
 #include "attraction.hpp"
 
 namespace sph::engine {
@@ -36,6 +40,32 @@ void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicS
 }
 
 template <int D>
+void cohesion_once_per_pair(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
+                            double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
+                            std::span<const double> mass, FixedPointSum<D>& sums) {
+  exchange_pairs<D>(
+      range, list, Segment::FluidWideUpper, W_tension.support(), position,
+      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      [&](const Pairs<D>& p) {
+        const Batch F = gradient_factor(W_tension, p);
+        return std::pair{cohesion_term(p.gather(mass), k, F) * p.xij, cohesion_term(Batch(-mass[p.i]), k, F) * p.xij};
+      },
+      sums);
+}
+
+template <int D>
+double cohesion_sum_bound(const NeighbourList& list, const kernels::CubicSpline<D>& W_tension, double k,
+                          std::span<const Kind> kind, std::span<const double> mass) {
+  double heaviest = 0.0;
+  std::size_t longest = 1;
+  for (std::size_t i = 0; i < kind.size(); ++i)
+    if (kind[i] == Kind::Fluid)
+      heaviest = std::max(heaviest, mass[i]), longest = std::max(longest, list.of(i, Segment::FluidWide).size());
+  return std::max(2.0 * k * heaviest * W_tension.max_abs_dW() * 2.0 * static_cast<double>(longest),
+                  std::numeric_limits<double>::min());
+}
+
+template <int D>
 void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
                                    const kernels::CubicSpline<D>& W_tension, double k,
                                    std::span<const Kind> kind, std::span<const Vec<D>> position,
@@ -57,7 +87,12 @@ void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
   template void cohesion_from_tension_density<D>(                                                \
       IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, double,                  \
       std::span<const Kind>, std::span<const Vec<D>>, std::span<const double>,                   \
-      std::span<const double>, std::span<const double>, std::span<Vec<D>>);
+      std::span<const double>, std::span<const double>, std::span<Vec<D>>);                     \
+  template void cohesion_once_per_pair<D>(IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, \
+                                          double, std::span<const Kind>, std::span<const Vec<D>>,  \
+                                          std::span<const double>, FixedPointSum<D>&);              \
+  template double cohesion_sum_bound<D>(const NeighbourList&, const kernels::CubicSpline<D>&, double, \
+                                        std::span<const Kind>, std::span<const double>);
 SPH_INSTANTIATE(2)
 SPH_INSTANTIATE(3)
 

@@ -191,3 +191,10 @@ TEST_CASE_TEMPLATE("lattice: kernel sum ~ 1, gradient sum ~ 0 in the interior", 
     CHECK(at_off.gradient < grad_bound * at_off.gradient_magnitudes);
   }
 }
+
+TEST_CASE("cubic B-spline: max_abs_dW is the largest |dW/dr| over the support") {
+  const sph::kernels::CubicSpline<3> W(2e-4);
+  double sampled = 0.0;
+  for (int s = 0; s <= 20000; ++s) sampled = std::max(sampled, std::abs(W.dW(W.support() * s / 20000.0)));
+  CHECK(W.max_abs_dW() == doctest::Approx(sampled).epsilon(1e-7));
+}

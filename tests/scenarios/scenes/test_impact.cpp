@@ -9,6 +9,9 @@
 // checksums changed, the step counts did not. δ-SPH (Antuono form, δ = 0.1) became the drop
 // scenes' default (docs/fast-impacts.md): a physics change, so every value moved: 2D φ_max
 // 1.6313 → 1.6617 (+1.9%), 1691 → 1686 steps; 3D φ_max 1.3466 → 1.3578 (+0.8%), 547 → 546 steps.
+// Cohesion became once per pair, summed in fixed point (engine/fixed_point_sum.hpp), and the
+// fluid partners of a row were re-ordered (j < i first): rounding only, φ_max moved by 1.6e-11
+// in 2D and 2e-16 in 3D, the checksums changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -26,20 +29,20 @@ nlohmann::json run_impact(int dim, const char* dx) {
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6617058451582456).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.5498267224726345).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.661705845174588).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.549826722472601).epsilon(1e-12));
   CHECK(s["steps"].get<int>() == 1686);
-  CHECK(s["checksum"].get<std::string>() == "c8a96e881c56d325");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9667742024419517).epsilon(1e-12));
+  CHECK(s["checksum"].get<std::string>() == "cff54ec4c1a44032");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9667742024338437).epsilon(1e-12));
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.3577894200983418).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.357789420098342).epsilon(1e-12));
   CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.948558546646241).epsilon(1e-12));
   CHECK(s["steps"].get<int>() == 546);
-  CHECK(s["checksum"].get<std::string>() == "57cef742d7778f61");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4164500708469714).epsilon(1e-12));
+  CHECK(s["checksum"].get<std::string>() == "7bccefdb3b221e85");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.416450070846972).epsilon(1e-12));
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
