@@ -12,6 +12,7 @@
 // terms). Each thread adds into its own array; collect sums the arrays.
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -50,25 +51,34 @@ class FixedPointSum {
   void add(Part& part, std::size_t i, const Vec<D>& v) const {
     for (int d = 0; d < D; ++d) part[i][d] += std::llround(v[d] * scale_);
   }
-  // part[j[l]] += v's lane l, for the lanes in `mask`.
+  // part[j[l]] += v's lane l, for the lanes in `mask`. Lanes outside it add zero (no branch on
+  // the mask, whose pattern at the support's edge is unpredictable; padding lanes repeat a valid j).
   void scatter(Part& part, const std::array<std::uint32_t, batch_lanes>& j, const BatchMask& mask,
                const BatchVec<D>& v) const {
     using Integers = stdx::rebind_simd_t<std::int64_t, Batch>;
+    std::array<std::array<std::int64_t, batch_lanes>, D> q;
     for (int d = 0; d < D; ++d) {
-      const Integers q = stdx::static_simd_cast<Integers>(stdx::round(v[d] * scale_));
-      for (std::size_t l = 0; l < batch_lanes; ++l)
-        if (mask[l]) part[j[l]][d] += q[l];
+      Batch scaled = stdx::round(v[d] * scale_);
+      stdx::where(!mask, scaled) = 0.0;
+      stdx::static_simd_cast<Integers>(scaled).copy_to(q[d].data(), stdx::element_aligned);
     }
+    for (std::size_t l = 0; l < batch_lanes; ++l)
+      for (int d = 0; d < D; ++d) part[j[l]][d] += q[d][l];
   }
 
-  // out[i] = the sum for i, over every thread's part.
+  // out[i] = the sum for i, over every thread's part (a chunk of particles at a time, so that
+  // each part is read as a stream).
   void collect(IndexRange range, std::span<Vec<D>> out) const {
-    for (std::size_t i = range.begin; i < range.end; ++i) {
-      Row total{};
+    constexpr std::size_t chunk = 64;
+    for (std::size_t first = range.begin; first < range.end; first += chunk) {
+      const std::size_t count = std::min(chunk, range.end - first);
+      std::array<Row, chunk> total{};
       for (const Part& part : parts_)
         if (part.size() == n_)
-          for (int d = 0; d < D; ++d) total[d] += part[i][d];
-      for (int d = 0; d < D; ++d) out[i][d] = static_cast<double>(total[d]) * inverse_scale_;
+          for (std::size_t k = 0; k < count; ++k)
+            for (int d = 0; d < D; ++d) total[k][d] += part[first + k][d];
+      for (std::size_t k = 0; k < count; ++k)
+        for (int d = 0; d < D; ++d) out[first + k][d] = static_cast<double>(total[k][d]) * inverse_scale_;
     }
   }
 

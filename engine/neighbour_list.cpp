@@ -25,6 +25,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   // the points, not on which thread builds it).
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     auto& found = workspace.found.local();
+    auto& group = workspace.groups.local();
     auto& blk = local[b];
     const std::size_t first = b * block_size, last = std::min(n, first + block_size);
     blk.rows.resize(last - first);
@@ -37,25 +38,27 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       // A wall row holds narrow partners only: its query need not reach the wide radius (in 3D
       // at h/dx = 2 that is a fifth of the volume, and the wall has most of the particles).
       search.neighbours(i, kind[i] == Kind::Fluid ? query_radius : narrow_radius, found);
-      if (kind[i] == Kind::Fluid)
-        for (const auto& [j, d2] : found)
-          if (kind[j] == Kind::Wall && d2 < narrow2) blk.index.push_back(j);
-      // Fluid partners: near ones with j < i, then j > i, then wide ones with j > i, then j < i.
-      const auto take = [&](bool near, bool upper) {
-        for (const auto& [j, d2] : found)
-          if (kind[j] == Kind::Fluid && (d2 < narrow2) == near && (j > i) == upper) blk.index.push_back(j);
-      };
-      row.fluid_begin = blk.index.size();
-      take(true, false);
-      row.upper_begin = blk.index.size();
-      take(true, true);
-      row.wide_begin = row.upper_end = blk.index.size();
-      if (kind[i] == Kind::Fluid && wide_radius > narrow_radius) {
-        take(false, true);
-        row.upper_end = blk.index.size();
-        take(false, false);
+      // One pass: wall partners go straight in, fluid ones into their groups, appended in order.
+      for (auto& g : group) g.clear();
+      const bool fluid_row = kind[i] == Kind::Fluid, wide_row = fluid_row && wide_radius > narrow_radius;
+      for (const auto& [j, d2] : found) {
+        const bool near = d2 < narrow2;
+        if (kind[j] == Kind::Wall) {
+          if (fluid_row && near) blk.index.push_back(j);
+        } else if (kind[j] == Kind::Fluid && (near || wide_row)) {
+          group[near ? (j > i ? 1 : 0) : (j > i ? 2 : 3)].push_back(j);
+        }
       }
-      if (kind[i] != Kind::Fluid) row.upper_begin = row.upper_end = row.wide_begin;
+      const auto append = [&](const std::vector<std::uint32_t>& g) { blk.index.insert(blk.index.end(), g.begin(), g.end()); };
+      row.fluid_begin = blk.index.size();
+      append(group[0]);
+      row.upper_begin = blk.index.size();
+      append(group[1]);
+      row.wide_begin = blk.index.size();
+      append(group[2]);
+      row.upper_end = blk.index.size();
+      append(group[3]);
+      if (!fluid_row) row.upper_begin = row.upper_end = row.wide_begin;
       row.end = blk.index.size();
     }
   });

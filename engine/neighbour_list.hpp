@@ -16,6 +16,7 @@
 // The radii include the skin; stages still test the kernel support.
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -67,6 +68,9 @@ struct NeighbourListWorkspace {
   std::vector<Block> blocks;
   std::vector<std::uint64_t> block_offset;
   tbb::enumerable_thread_specific<std::vector<Neighbour>> found;
+  // A fluid row's fluid partners sorted into its four groups (near j < i, near j > i, wide j > i,
+  // wide j < i) in one pass over the query's results.
+  tbb::enumerable_thread_specific<std::array<std::vector<std::uint32_t>, 4>> groups;
 };
 
 // Builds `out` from `search` (already built over `x`): narrow_radius serves the pressure kernel,
