@@ -19,8 +19,11 @@ enum class EscapePolicy { Stop, Remove };
 // kernel as eq. 6 has it; nowhere (p⁺ = max(p, 0), the internal energy clipped to match); or
 // through the cohesion's cubic B-spline W̃, whose W̃'' < 0 inside r < 1.2 h keeps close pairs
 // apart under tension (the paper's reason for giving tension its own kernel). Without cohesion
-// there is no W̃ loop and TensionKernel clips. docs/fast-impacts.md measures the three.
-enum class TaitTension { PressureKernel, Clipped, TensionKernel };
+// there is no W̃ loop and TensionKernel clips. Difference: where p_i < 0 and i is away from a
+// free surface, i's pressure force takes the difference form −Σ m_j (p_j − p_i)/(ρ_i ρ_j) ∇W,
+// which a uniform tension leaves at zero (Sun et al. 2018's tensile instability control, δ+-SPH).
+// docs/fast-impacts.md measures them.
+enum class TaitTension { PressureKernel, Clipped, TensionKernel, Difference };
 enum class WallBoundary { Dynamic, Extrapolated };
 enum class DiffusionForm { Antuono, Fourtakas };
 

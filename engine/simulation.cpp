@@ -205,7 +205,8 @@ void Simulation<D>::build_graph() {
 
     // Tait tension kept out of the pressure kernel (clipped, or routed through W̃), and the
     // tension field the tension kernel or the artificial stress reads.
-    const bool split_tension = model_.tait_tension != TaitTension::PressureKernel;
+    const bool split_tension =
+        model_.tait_tension == TaitTension::Clipped || model_.tait_tension == TaitTension::TensionKernel;
     const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
     const bool tension_field = routed_tension || model_.artificial_stress > 0.0;
     auto tension_over_density2 = [this, tension_field] {
@@ -274,14 +275,16 @@ void Simulation<D>::build_graph() {
 
     const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
     const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
+    const TensileControl control{model_.tait_tension == TaitTension::Difference};
     graph_.add("fluid_forces", [=, this] {
       for_blocks(n, [&](IndexRange r) {
-        fluid_forces<D>(r, list_, W, viscosity, stress, particles_.kind, particles_.position, particles_.velocity,
-                        particles_.mass, particles_.density, derivatives_.pressure_over_density2,
-                        derivatives_.tension_over_density2, derivatives_.fluid_acceleration);
+        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, particles_.position,
+                        particles_.velocity, particles_.mass, particles_.density, particles_.pressure,
+                        derivatives_.pressure_over_density2, derivatives_.tension_over_density2,
+                        derivatives_.fluid_acceleration);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
-    }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure_over_density2",
+    }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure", "pressure_over_density2",
                   "tension_over_density2"},
         .writes = {"fluid_acceleration"}});
     std::vector<std::span<const Vec<D>>> contributions{derivatives_.fluid_acceleration};

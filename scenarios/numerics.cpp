@@ -50,8 +50,10 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.cohesion_form = p.choice("cohesion_form") == "general" ? CohesionForm::General : CohesionForm::Cancelled;
   m.tension_diagnostics = p.flag("tension_diagnostics");
   const std::string tension = p.choice("tait_tension");
-  m.tait_tension = tension == "clip" ? TaitTension::Clipped
-                   : tension == "tension-kernel" ? TaitTension::TensionKernel : TaitTension::PressureKernel;
+  m.tait_tension = tension == "clip"             ? TaitTension::Clipped
+                   : tension == "tension-kernel" ? TaitTension::TensionKernel
+                   : tension == "difference"     ? TaitTension::Difference
+                                                 : TaitTension::PressureKernel;
   m.density_diffusion = p.real("delta_sph");
   m.diffusion_form = p.choice("delta_sph_form") == "fourtakas" ? DiffusionForm::Fourtakas : DiffusionForm::Antuono;
   m.artificial_stress = p.real("artificial_stress");

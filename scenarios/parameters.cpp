@@ -45,8 +45,9 @@ std::vector<ParamSpec> make_registry() {
        false, false, {"cancelled", "general"}},
       {"tension_diagnostics", T::Flag, "", "compute rho~ even where the force does not need it"},
       {"tait_tension", T::Choice, "", "where the Tait tension (p < 0) acts between fluid particles: the pressure "
-       "kernel (eq. 6), nowhere (clipped), or the cohesion kernel W~", 0, 0, false, false,
-       {"pressure-kernel", "clip", "tension-kernel"}},
+       "kernel (eq. 6), nowhere (clipped), the cohesion kernel W~, or the pressure difference p_j - p_i away "
+       "from free surfaces (Sun et al. 2018's tensile instability control; unstable in fast impacts)", 0, 0, false, false,
+       {"pressure-kernel", "clip", "tension-kernel", "difference"}},
       {"delta_sph", T::Real, "", "delta-SPH density diffusion coefficient (0 = none; 0.1 is usual)", 0, 1},
       {"delta_sph_form", T::Choice, "", "the density differences delta-SPH leaves alone: any linear field, through "
        "renormalised gradients (Antuono 2010), or the hydrostatic one only (Fourtakas 2019)", 0, 0, false, false,

@@ -1,5 +1,7 @@
 #include "fluid_forces.hpp"
 
+#include <tuple>
+
 #include "engine/pair_loop.hpp"
 #include "engine/pair_terms.hpp"
 #include "instantiate.hpp"
@@ -8,41 +10,70 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
-                  const ViscosityModel& viscosity, const ArtificialStress& stress, std::span<const Kind> kind,
-                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                  std::span<const double> mass, std::span<const double> density,
+                  const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
+                  std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                  std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
                   std::span<Vec<D>> acceleration) {
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
+  const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
+  // Everything but the pressure: viscosity, and the artificial stress where it is on.
+  const auto other_terms = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j, const Batch& density_j) {
+    const std::size_t i = p.i;
+    const BatchVec<D> vij = BatchVec<D>(velocity[i]) - p.gather(velocity);
+    BatchVec<D> a;
+    if (stress.epsilon > 0) {
+      const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
+      a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
+                         stress_scale * p.gather(tension_over_density2) * f2 * f2, F) * p.xij;
+    }
+    if (viscosity.alpha > 0)
+      a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
+                                     density[i], density_j, viscosity.eta2, F) * p.xij;
+    else
+      a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density[i], density_j, viscosity.eta2) * vij;
+    return a;
+  };
+  const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
+    return pressure_term(mass_j, pressure_over_density2[p.i], p.gather(pressure_over_density2), F) * p.xij;
+  };
+  if (!control.enabled) {
+    gather_pairs<D>(
+        range, list, Segment::FluidNear, W.support(), position, fluid,
+        [&](const Pairs<D>& p) {
+          const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+          BatchVec<D> a = sum_form(p, F, mass_j);
+          a += other_terms(p, F, mass_j, density_j);
+          return a;
+        },
+        [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+    return;
+  }
+  // Both pressure forms and C_i, the form chosen per particle once its sums are known.
   gather_pairs<D>(
-      range, list, Segment::FluidNear, W.support(), position,
-      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      range, list, Segment::FluidNear, W.support(), position, fluid,
       [&](const Pairs<D>& p) {
         const std::size_t i = p.i;
         const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
-        const BatchVec<D> vij = BatchVec<D>(velocity[i]) - p.gather(velocity);
-        BatchVec<D> a =
-            pressure_term(mass_j, pressure_over_density2[i], p.gather(pressure_over_density2), F) * p.xij;
-        if (stress.epsilon > 0) {
-          const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
-          a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
-                             stress_scale * p.gather(tension_over_density2) * f2 * f2, F) * p.xij;
-        }
-        if (viscosity.alpha > 0)
-          a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
-                                         density[i], density_j, viscosity.eta2, F) * p.xij;
-        else
-          a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density[i], density_j, viscosity.eta2) * vij;
-        return a;
+        const BatchVec<D> difference =
+            (-mass_j * (p.gather(pressure) - pressure[i]) / (density[i] * density_j) * F) * p.xij;
+        return std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
+                          mass_j / density_j * W.W(p.r)};
       },
-      [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+      [&](std::size_t i, const std::tuple<Vec<D>, Vec<D>, Vec<D>, double>& sums) {
+        const auto& [others, sum, difference, neighbour_concentration] = sums;
+        const double concentration = neighbour_concentration + mass[i] / density[i] * W.W(0.0);
+        const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
+        acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
+      });
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
   template void fluid_forces<D, K>(IndexRange, const NeighbourList&, const K&,                  \
                                    const ViscosityModel&, const ArtificialStress&,              \
-                                   std::span<const Kind>, std::span<const Vec<D>>,              \
-                                   std::span<const Vec<D>>, std::span<const double>,            \
+                                   const TensileControl&, std::span<const Kind>,                 \
+                                   std::span<const Vec<D>>, std::span<const Vec<D>>,            \
+                                   std::span<const double>, std::span<const double>,            \
                                    std::span<const double>, std::span<const double>,            \
                                    std::span<const double>, std::span<Vec<D>>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)

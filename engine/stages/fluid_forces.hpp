@@ -23,11 +23,21 @@ struct ArtificialStress {
   double reference_W = 1;    // W(Δp)
 };
 
+// Sun et al.'s (2018) tensile instability control: where p_i < 0 and i is inside the liquid, the
+// pressure force is −Σ_j m_j (p_j − p_i)/(ρ_i ρ_j) ∇_i W_ij instead of eq. 2's sum form, so a
+// uniform tension pulls no pair together. Inside: the fluid's kernel concentration
+// C_i = Σ_j V_j W_ij (self included) ≥ `interior`, or i has wall partners (the wall fills its
+// kernel); elsewhere (a free surface) the sum form stays, which carries the surface's balance.
+struct TensileControl {
+  bool enabled = false;
+  double interior = 0.95;
+};
+
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
-                  const ViscosityModel& viscosity, const ArtificialStress& stress, std::span<const Kind> kind,
-                  std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                  std::span<const double> mass, std::span<const double> density,
+                  const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
+                  std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
+                  std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
                   std::span<Vec<D>> acceleration);
 

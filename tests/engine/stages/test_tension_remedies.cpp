@@ -57,15 +57,47 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   const engine::ViscosityModel viscosity{0.0, 0.01 * h * h};
   const double eps = 0.2;
   std::vector<Vec<3>> a(2);
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, kind, x, v, mass, rho, none, tension, a);
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a);
   const double r = 0.6 * dx, f = W.W(r) / W.W(dx);
   const double expected = m * eps * (2.0e-3 + 1.0e-3) * std::pow(f, 4) * std::abs(W.dW(r));
   // Particle 0 is pushed away from 1 (towards −x), 1 the other way, equally (momentum).
   CHECK(a[0][0] == doctest::Approx(-expected));
   CHECK(a[1][0] == doctest::Approx(expected));
   // Without ε the same tension field does nothing through the pressure kernel's stress term.
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, kind, x, v, mass, rho, none, tension, a);
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a);
   CHECK(a[0].norm() == 0.0);
+}
+
+TEST_CASE("tensile instability control: a uniform tension pulls no pair together, a gradient acts as p_j - p_i") {
+  const kernels::QuinticMod<3> W(h);
+  const auto list = pair_list(true);
+  const std::vector<Kind> kind{Kind::Fluid, Kind::Fluid};
+  const std::vector<Vec<3>> x{x0, x1}, v{Vec<3>::Zero(), Vec<3>::Zero()};
+  const std::vector<double> mass{m, m}, rho{990.0, 995.0}, none{0.0, 0.0};
+  const engine::ViscosityModel viscosity{0.0, 0.01 * h * h};
+  const auto forces = [&](const std::vector<double>& p, const engine::TensileControl& control) {
+    const std::vector<double> p_rho2{p[0] / (rho[0] * rho[0]), p[1] / (rho[1] * rho[1])};
+    std::vector<Vec<3>> a(2);
+    engine::fluid_forces<3>({0, 2}, list, W, viscosity, {}, control, kind, x, v, mass, rho, p, p_rho2, none, a);
+    return a;
+  };
+  // Two particles alone have C ≈ 0.1: `interior = 0` counts them as inside the liquid.
+  const engine::TensileControl inside{true, 0.0}, surface{true, 2.0};
+  const std::vector<double> uniform{-1000.0, -1000.0};  // Pa
+  const auto plain = forces(uniform, {});
+  CHECK(plain[0][0] > 0.0);  // eq. 2's sum form: particle 0 is pulled towards 1 (at +x)
+  CHECK(forces(uniform, inside)[0].norm() == 0.0);
+  CHECK(forces(uniform, surface)[0] == plain[0]);  // at a free surface the sum form stays
+  // A gradient: −m (p_j − p_i)/(ρ_i ρ_j) (dW/dr / r) x_ij for each particle in tension.
+  const std::vector<double> graded{-1000.0, -400.0};
+  const auto a = forces(graded, inside);
+  const double r = 0.6 * dx, F = W.dW(r) / r;
+  CHECK(a[0][0] == doctest::Approx(-m * (graded[1] - graded[0]) / (rho[0] * rho[1]) * F * (x0 - x1)[0]));
+  CHECK(a[1][0] == doctest::Approx(-m * (graded[0] - graded[1]) / (rho[0] * rho[1]) * F * (x1 - x0)[0]));
+  CHECK(a[0][0] < 0.0);  // 0, at the lower pressure, is pushed away from 1 (towards −x)
+  // A particle in compression keeps the sum form.
+  const std::vector<double> mixed{-1000.0, 500.0};
+  CHECK(forces(mixed, inside)[1] == forces(mixed, {})[1]);
 }
 
 TEST_CASE("tension kernel: the Tait tension adds to the cohesion through W~, -m (s_i + s_j) dW~/dr") {
