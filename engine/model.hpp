@@ -51,6 +51,9 @@ struct Model {
   double artificial_stress = 0.0;
   // Particle shifting with the free-surface treatment (stages/particle_shift.hpp): A, 0 = none.
   double shifting = 0.0;
+  // Shift only particles whose nearest fluid partner is closer than this many dx (0 = every
+  // particle): the shift then opens pairs and leaves a liquid without pairs as it is.
+  double shifting_gate = 0.0;
 
   // Cohesion (eq. 5, 6): p̃ = −k ρ̃² on a cubic B-spline of smoothing length h̃.
   bool cohesion = false;

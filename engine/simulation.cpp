@@ -405,7 +405,7 @@ void Simulation<D>::build_graph() {
         check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
       }, {.reads = {"step", "kind", "acceleration", "drag_rate", "drag_normal", "velocity"}, .writes = {"velocity"}});
       if (model_.shifting > 0.0) {  // with the step's own Δt, before the next one is chosen
-        const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx};
+        const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx, model_.shifting_gate * model_.dx};
         graph_.add("particle_shift", [=, this] {
           for_blocks(n, [&](IndexRange r) {
             particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,

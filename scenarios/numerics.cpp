@@ -16,6 +16,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("delta_sph_form", "antuono");
   p.define("artificial_stress", "0");
   p.define("shifting", "0");
+  p.define("shifting_gate", "0");
   p.define("cfl", "0.2");
   p.define("integrator", "kdk");
   p.define("dt", "0");
@@ -58,6 +59,7 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.diffusion_form = p.choice("delta_sph_form") == "fourtakas" ? DiffusionForm::Fourtakas : DiffusionForm::Antuono;
   m.artificial_stress = p.real("artificial_stress");
   m.shifting = p.real("shifting");
+  m.shifting_gate = p.real("shifting_gate");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
   if (m.shifting > 0 && m.integrator != Integrator::KickDriftKick)

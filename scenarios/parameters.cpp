@@ -56,6 +56,7 @@ std::vector<ParamSpec> make_registry() {
        0, 1},
       {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual)",
        0, 20},
+      {"shifting_gate", T::Real, "dx", "shift only particles with a fluid partner closer than this (0 = all)", 0, 2},
       {"cfl", T::Real, "", "acoustic Courant number", 0, 1, true},
       {"t_end", T::Real, "s", "simulated time", 0, 1e3, true},
       {"steps", T::Integer, "", "run this many steps instead of t_end (0 = use t_end)", 0, 1e9},

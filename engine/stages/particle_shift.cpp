@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include "engine/pair_loop.hpp"
 #include "instantiate.hpp"
@@ -24,12 +26,17 @@ void particle_shift(IndexRange range, const NeighbourList& list, const Kernel& W
         const Batch w = W.W(p.r), volume = p.gather(mass) / p.gather(density);
         const Batch f = w / shift.reference_W, f2 = f * f;
         const BatchVec<D> grad = (volume * gradient_factor(W, p)) * p.xij;
-        return std::tuple{volume * w, grad, (1.0 + clumping_weight * f2 * f2) * grad};
+        // The nearest fluid partner: the segment holds the wall partners first, then the fluid ones.
+        const Batch entry([&](auto l) { return static_cast<double>(p.entry + l); });
+        const Batch fluid_r = kernels::select(entry >= static_cast<double>(list.rows[p.i].fluid_begin), p.r,
+                                              Batch(std::numeric_limits<double>::infinity()));
+        return std::tuple{volume * w, grad, (1.0 + clumping_weight * f2 * f2) * grad, Smallest{fluid_r}};
       },
-      [&](std::size_t i, const std::tuple<double, Vec<D>, Vec<D>>& sums) {
+      [&](std::size_t i, const std::tuple<double, Vec<D>, Vec<D>, double>& sums) {
         displacement[i] = Vec<D>::Zero();
         if (kind[i] != Kind::Fluid) return;
-        const auto& [neighbour_concentration, gradient, anti_clumping] = sums;
+        const auto& [neighbour_concentration, gradient, anti_clumping, nearest] = sums;
+        if (shift.gate > 0.0 && !(nearest < shift.gate)) return;
         const double concentration = neighbour_concentration + mass[i] / density[i] * W.W(0.0);
         if (concentration < shift.isolated) return;
         Vec<D> d = -(shift.coefficient * W.h * velocity[i].norm() * dt) * anti_clumping;

@@ -20,10 +20,14 @@
 
 namespace sph::engine {
 
+// With `gate` > 0 only particles with a fluid partner closer than `gate` are shifted: the shift
+// opens pairs where they form and leaves a liquid without pairs (a drop at rest or oscillating)
+// untouched, its surface included.
 struct ParticleShift {
   double coefficient;   // A
   double reference_W;   // W(dx)
   double max_shift;     // m
+  double gate = 0.0;    // m, 0 = every particle
   double interior = 0.95, isolated = 0.5;  // C thresholds
 };
 
