@@ -9,8 +9,9 @@
 // it in magnitude) stays below 2^62: the resolution is then bound · 2^-62, so a term carries
 // about the rounding error a double sum of the same terms would (terms much smaller than
 // the bound lose relative precision; the sums that matter here are dominated by their largest
-// terms). Each thread adds into its own array; collect sums the arrays.
-#include <oneapi/tbb/enumerable_thread_specific.h>
+// terms). Each thread adds into its own array (one per thread slot of the task arena, allocated
+// once); collect sums the arrays.
+#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -31,21 +32,25 @@ class FixedPointSum {
   using Row = std::array<std::int64_t, D>;
   using Part = std::vector<Row>;
 
-  // Readies n zero sums for terms and sums no larger than `bound` in magnitude.
+  // Readies n zero sums for terms and sums no larger than `bound` in magnitude. Every thread's
+  // part is allocated here, on the first call (and when n changes), never inside a step's loops.
   void reset(std::size_t n, double bound) {
     if (!(bound > 0.0) || !std::isfinite(bound)) throw std::invalid_argument("FixedPointSum: bound must be finite and > 0");
-    n_ = n;
     scale_ = std::ldexp(1.0, 62 - std::ilogb(bound) - 1);  // bound · scale < 2^62
     inverse_scale_ = 1.0 / scale_;
-    for (Part& part : parts_) part.assign(n, Row{});
+    const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    if (parts_.size() != threads || n != n_) parts_.assign(threads, Slot{Part(n), true});
+    n_ = n;
+    for (Slot& slot : parts_)
+      if (slot.used) std::fill(slot.sums.begin(), slot.sums.end(), Row{}), slot.used = false;
   }
   double resolution() const { return inverse_scale_; }
 
   // This thread's sums (zero after reset).
   Part& local() {
-    Part& part = parts_.local();
-    if (part.size() != n_) part.assign(n_, Row{});
-    return part;
+    Slot& slot = parts_.at(static_cast<std::size_t>(std::max(0, tbb::this_task_arena::current_thread_index())));
+    slot.used = true;
+    return slot.sums;
   }
 
   void add(Part& part, std::size_t i, const Vec<D>& v) const {
@@ -73,19 +78,23 @@ class FixedPointSum {
     for (std::size_t first = range.begin; first < range.end; first += chunk) {
       const std::size_t count = std::min(chunk, range.end - first);
       std::array<Row, chunk> total{};
-      for (const Part& part : parts_)
-        if (part.size() == n_)
+      for (const Slot& slot : parts_)
+        if (slot.used)
           for (std::size_t k = 0; k < count; ++k)
-            for (int d = 0; d < D; ++d) total[k][d] += part[first + k][d];
+            for (int d = 0; d < D; ++d) total[k][d] += slot.sums[first + k][d];
       for (std::size_t k = 0; k < count; ++k)
         for (int d = 0; d < D; ++d) out[first + k][d] = static_cast<double>(total[k][d]) * inverse_scale_;
     }
   }
 
  private:
+  struct Slot {
+    Part sums;
+    bool used;  // written since the last reset (each slot by its own thread only)
+  };
   std::size_t n_ = 0;
   double scale_ = 1.0, inverse_scale_ = 1.0;
-  tbb::enumerable_thread_specific<Part> parts_;
+  std::vector<Slot> parts_;  // one per thread slot of the task arena
 };
 
 }  // namespace sph::engine

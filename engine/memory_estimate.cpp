@@ -1,13 +1,16 @@
 #include "memory_estimate.hpp"
 
+#include <oneapi/tbb/task_arena.h>
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "neighbour_list.hpp"
 #include "particles.hpp"
 
 namespace sph::engine {
@@ -41,9 +44,11 @@ MemoryEstimate estimate_memory(std::size_t fluid, std::size_t wall, const Model&
   e.wall_near = wall > 0 ? 0.5 * e.fluid_near : 0.0;
   const double n = static_cast<double>(fluid + wall);
   e.entries = fluid * e.fluid_wide + wall * e.wall_near;
-  e.particle_bytes = n * bytes_per_particle<D>();
-  e.list_bytes = e.entries * sizeof(std::uint32_t) + n * 4 * sizeof(std::uint64_t);
-  e.workspace_bytes = e.entries * sizeof(std::uint32_t) + n * 4 * sizeof(std::uint64_t);
+  // The cohesion's fixed-point sums: one D-vector per particle and thread (fixed_point_sum.hpp).
+  const double threads = std::max(1, tbb::this_task_arena::max_concurrency());
+  e.particle_bytes = n * (bytes_per_particle<D>() + (model.cohesion ? threads * D * sizeof(std::int64_t) : 0.0));
+  e.list_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row);
+  e.workspace_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row);
   const double near_entries = fluid * e.fluid_near + wall * e.wall_near;
   e.cache_bytes = model.integrator == Integrator::KickDriftKick ? near_entries * sizeof(double) : 0.0;
   return e;
