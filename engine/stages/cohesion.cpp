@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
-#include "attraction.hpp"
+#include "engine/pair_loop.hpp"
+#include "engine/pair_terms.hpp"
 
 namespace sph::engine {
 
@@ -31,10 +33,8 @@ void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicS
               double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
               std::span<const double> mass, std::span<const double> tension_over_density2,
               std::span<Vec<D>> acceleration) {
-  if (tension_over_density2.empty()) {
-    attraction<D>(range, list, Segment::FluidWide, W_tension, k, kind, position, mass, acceleration);
-    return;
-  }
+  if (tension_over_density2.size() != kind.size())
+    throw std::invalid_argument("cohesion: the routed Tait tension needs one value per particle");
   stress_through_tension_kernel<D>(range, list, W_tension, kind, position, mass,
                                    [&](std::size_t n) { return -k + tension_over_density2[n]; }, acceleration);
 }

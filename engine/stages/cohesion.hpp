@@ -4,9 +4,11 @@
 //   cancelled form:  a_i = 2k Σ_j m_j ∇_i W̃_ij           (p̃/ρ̃² = −k, MODEL.md fact 1)
 //   general form:    a_i = −Σ_j m_j (p̃_i/ρ̃_i² + p̃_j/ρ̃_j²) ∇_i W̃_ij, needs ρ̃ first.
 // Both give the same force for the quadratic law; the general one is the template for any other.
-// A non-empty `tension_over_density2` (min(p, 0)/ρ² of the Tait equation, TaitTension::
-// TensionKernel) adds the liquid's own tension to p̃/ρ̃²: it then acts through W̃, whose
-// W̃'' < 0 for r < 1.2 h holds close pairs apart, instead of through the pressure kernel.
+// The cancelled form runs once per pair (cohesion_once_per_pair); its full-list form, each pair
+// seen from both sides, is attraction.hpp's. `cohesion` adds the liquid's own tension
+// `tension_over_density2` (min(p, 0)/ρ² of the Tait equation, TaitTension::TensionKernel) to
+// p̃/ρ̃²: it then acts through W̃, whose W̃'' < 0 for r < 1.2 h holds close pairs apart, instead of
+// through the pressure kernel. The general form takes it too, or an empty span for none.
 #include <span>
 
 #include "engine/fixed_point_sum.hpp"

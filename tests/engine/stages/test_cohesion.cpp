@@ -1,6 +1,6 @@
 // Cohesion once per pair (engine/stages/cohesion.cpp, cohesion_once_per_pair): each pair of the
 // half list gives i 2k m_j ∇_i W̃_ij and j the opposite reaction scaled by m_i; against a hand
-// computation on two particles, and against the full-list stage on a random cluster, where it
+// computation on two particles, and against the full-list form (attraction.hpp) on a random cluster, where it
 // must agree to within one fixed-point step a term and give the same bits however the particles
 // are split into ranges.
 #include <doctest/doctest.h>
@@ -10,6 +10,7 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/stages/attraction.hpp"
 #include "engine/stages/cohesion.hpp"
 #include "kernels/cubic_spline.hpp"
 
@@ -79,7 +80,7 @@ TEST_CASE("cohesion once per pair: the full-list result to a fixed-point step a 
   const std::size_t n = x.size();
   const auto list = list_of<3>(x, kind, 2e-4, W.support());
   std::vector<Vec<3>> full(n);
-  engine::cohesion<3>({0, n}, list, W, k, kind, x, m, {}, full);
+  engine::attraction<3>({0, n}, list, engine::Segment::FluidWide, W, k, kind, x, m, full);
 
   double resolution = 0.0;
   const auto whole = once_per_pair<3>(list, W, k, kind, x, m, {0, n}, &resolution);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/stages/attraction.hpp"
 #include "engine/stages/cohesion.hpp"
 #include "engine/stages/density_diffusion.hpp"
 #include "engine/stages/equation_of_state.hpp"
@@ -108,7 +109,7 @@ TEST_CASE("tension kernel: the Tait tension adds to the cohesion through W~, -m 
   const std::vector<double> mass{m, m}, tension{-2.0e-3, -1.0e-3};
   const double k = 1e-3;
   std::vector<Vec<3>> plain(2), routed(2);
-  engine::cohesion<3>({0, 2}, list, W_tension, k, kind, x, mass, {}, plain);
+  engine::attraction<3>({0, 2}, list, engine::Segment::FluidWide, W_tension, k, kind, x, mass, plain);
   engine::cohesion<3>({0, 2}, list, W_tension, k, kind, x, mass, tension, routed);
   const double dW = W_tension.dW(1.5 * h);  // < 0
   REQUIRE(dW < 0.0);
