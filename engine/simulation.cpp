@@ -387,6 +387,22 @@ void Simulation<D>::build_graph() {
     };
     const Access time_step_access{.reads = {"time", "kind", "velocity", "acceleration"}, .writes = {"step"}};
 
+    // Particle shifting closes either integrator's step, positions and velocities at the new time level.
+    auto add_particle_shift = [&] {
+      if (model_.shifting <= 0.0) return;
+      const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx, model_.shifting_gate * model_.dx};
+      graph_.add("particle_shift", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,
+                            particles_.velocity, particles_.mass, particles_.density, derivatives_.shift);
+        });
+      }, {.reads = {"list", "step", "kind", "position", "velocity", "mass", "density"}, .writes = {"shift"}});
+      graph_.add("apply_shift", [=, this] {
+        for_blocks(n, [&](IndexRange r) { apply_shift<D>(r, particles_.kind, derivatives_.shift, particles_.position); });
+        check_finite("apply_shift", "position", doubles(particles_.position), D);
+        check_domain("apply_shift");
+      }, {.reads = {"kind", "shift", "position"}, .writes = Fields{"position"} + domain_check});
+    };
     if (kdk && model_.density_diffusion > 0.0) {  // after the step's last density reader, with the step's Δt
       graph_.add("apply_density_diffusion", [=, this] {
         const double dt = last_step_.dt;
@@ -404,20 +420,7 @@ void Simulation<D>::build_graph() {
         });
         check_finite("kdk_close", "velocity", doubles(particles_.velocity), D);
       }, {.reads = {"step", "kind", "acceleration", "drag_rate", "drag_normal", "velocity"}, .writes = {"velocity"}});
-      if (model_.shifting > 0.0) {  // with the step's own Δt, before the next one is chosen
-        const ParticleShift shifting{model_.shifting, W.W(model_.dx), 0.1 * model_.dx, model_.shifting_gate * model_.dx};
-        graph_.add("particle_shift", [=, this] {
-          for_blocks(n, [&](IndexRange r) {
-            particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,
-                              particles_.velocity, particles_.mass, particles_.density, derivatives_.shift);
-          });
-        }, {.reads = {"list", "step", "kind", "position", "velocity", "mass", "density"}, .writes = {"shift"}});
-        graph_.add("apply_shift", [=, this] {
-          for_blocks(n, [&](IndexRange r) { apply_shift<D>(r, particles_.kind, derivatives_.shift, particles_.position); });
-          check_finite("apply_shift", "position", doubles(particles_.position), D);
-          check_domain("apply_shift");
-        }, {.reads = {"kind", "shift", "position"}, .writes = Fields{"position"} + domain_check});
-      }
+      add_particle_shift();  // with the step's own Δt, before the next one is chosen
       graph_.add("time_step", time_step, time_step_access);
     } else {
       graph_.add("time_step", time_step, time_step_access);
@@ -437,6 +440,7 @@ void Simulation<D>::build_graph() {
                     "velocity", "velocity_previous", "density", "density_previous"},
           .writes = Fields{"position", "velocity", "velocity_previous", "density", "density_previous", "time"} +
                     domain_check});
+      add_particle_shift();
     }
   });
 }

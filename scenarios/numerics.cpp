@@ -12,11 +12,11 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("cohesion_form", "cancelled");
   p.define("tension_diagnostics", "false");
   p.define("tait_tension", "pressure-kernel");
-  p.define("delta_sph", fmt::format("{:g}", d.delta_sph));
+  p.define("delta_sph", fmt::format("{:g}", d.remedies.delta_sph));
   p.define("delta_sph_form", "antuono");
   p.define("artificial_stress", "0");
-  p.define("shifting", "0");
-  p.define("shifting_gate", "0");
+  p.define("shifting", fmt::format("{:g}", d.remedies.shifting));
+  p.define("shifting_gate", fmt::format("{:g}", d.remedies.shifting_gate));
   p.define("cfl", "0.2");
   p.define("integrator", "kdk");
   p.define("dt", "0");
@@ -62,8 +62,6 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.shifting_gate = p.real("shifting_gate");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
-  if (m.shifting > 0 && m.integrator != Integrator::KickDriftKick)
-    throw BadInput("parameter shifting > 0 needs integrator = kdk (the shift closes a kick-drift-kick step)");
   m.fixed_dt = p.real("dt");
   m.dt_floor = p.real("dt_floor") * m.cfl * m.h / m.c0;
   m.skin = p.real("skin") * res.dx;

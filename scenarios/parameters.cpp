@@ -54,7 +54,7 @@ std::vector<ParamSpec> make_registry() {
        {"antuono", "fourtakas"}},
       {"artificial_stress", T::Real, "", "Monaghan's artificial stress epsilon where p < 0 (0 = none; 0.2 is usual)",
        0, 1},
-      {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual)",
+      {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual ungated)",
        0, 20},
       {"shifting_gate", T::Real, "dx", "shift only particles with a fluid partner closer than this (0 = all)", 0, 2},
       {"cfl", T::Real, "", "acoustic Courant number", 0, 1, true},

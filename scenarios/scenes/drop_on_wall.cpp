@@ -16,7 +16,7 @@ class DropOnWall final : public SceneBase<DropOnWall> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("drop-on-wall");
-    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 5e-3, 0.05e-3, drop_delta_sph});
+    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 5e-3, 0.05e-3, drop_remedies});
     declare_fluid(p, 0.072);
     declare_drop(p, 1e-3, 0.1e-3);
     declare_wall(p);

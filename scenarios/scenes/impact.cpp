@@ -24,7 +24,7 @@ class Impact final : public SceneBase<Impact> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("impact");
-    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 16e-3, 0.05e-3, drop_delta_sph});
+    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 16e-3, 0.05e-3, drop_remedies});
     declare_fluid(p, 0.072);
     declare_drop(p, 2.18e-3, 0.2e-3);
     p.define("v0", "0.54");

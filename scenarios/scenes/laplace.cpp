@@ -16,7 +16,7 @@ class Laplace final : public SceneBase<Laplace> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("laplace");
-    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 6e-3, 0.05e-3, drop_delta_sph});
+    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 6e-3, 0.05e-3, drop_remedies});
     declare_fluid(p, 0.072);
     declare_drop(p, 5e-3, 0.2e-3);  // d0: the largest drop (R from 1.1 to 2.5 mm: R ≫ h̃)
     p.set("tension_diagnostics", "true");

@@ -19,7 +19,7 @@ class Oscillation final : public SceneBase<Oscillation> {
   ParamSet parameters(int dim) const override {
     ParamSet p("oscillation");
     const double period = rayleigh_period(dim, 2, 0.072, 1000.0, 1.09e-3);
-    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 3.0 * period, period / 60.0, drop_delta_sph});
+    declare_numerics(p, {dim == 2 ? 0.04e-3 : 0.1e-3, 3.0 * period, period / 60.0, drop_remedies});
     declare_fluid(p, 0.072);
     declare_drop(p, 2.18e-3, 0.2e-3);
     p.define("amplitude", "0.05");

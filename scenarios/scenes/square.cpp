@@ -17,7 +17,7 @@ class Square final : public SceneBase<Square> {
   }
   ParamSet parameters(int) const override {
     ParamSet p("square");
-    declare_numerics(p, {0.04e-3, 30e-3, 0.5e-3, drop_delta_sph});
+    declare_numerics(p, {0.04e-3, 30e-3, 0.5e-3, drop_remedies});
     declare_fluid(p, 0.072);
     p.define("d0", "2e-3");  // the side of the square
     return p;

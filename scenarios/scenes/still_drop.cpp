@@ -14,7 +14,7 @@ class StillDrop final : public SceneBase<StillDrop> {
   }
   ParamSet parameters(int dim) const override {
     ParamSet p("still-drop");
-    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 2e-3, 0.05e-3, drop_delta_sph});
+    declare_numerics(p, {dim == 2 ? 0.05e-3 : 0.1e-3, 2e-3, 0.05e-3, drop_remedies});
     declare_fluid(p, 0.072);
     declare_drop(p, 1e-3, 0.1e-3);
     return p;

@@ -30,7 +30,10 @@ TEST_CASE_TEMPLATE("linear momentum is conserved to round-off (pressure, cohesio
   constexpr int D = V::RowsAtCompileTime;
   for (const char* integrator : {"kdk", "verlet"}) {
     CAPTURE(integrator);
-    auto sim = stirred_drop<D>({{"integrator", integrator}, {"nu", "1e-4"}});
+    // Verlet with δ-SPH is stable at cfl 0.1 only (docs/stability.md): at 0.2 this drop blows up
+    // (speeds of 265 m/s by step 200) while still conserving momentum.
+    const bool verlet = std::string(integrator) == "verlet";
+    auto sim = stirred_drop<D>({{"integrator", integrator}, {"nu", "1e-4"}, {"cfl", verlet ? "0.1" : "0.2"}});
     const Vec<D> p0 = engine::fluid_momentum(sim.particles());
     double scale = 0.0;  // Σ m |v|: the size of the momenta that must cancel
     for (std::size_t i = 0; i < sim.particles().size(); ++i)
@@ -45,8 +48,14 @@ TEST_CASE_TEMPLATE("linear momentum is conserved to round-off (pressure, cohesio
     // The forces that cancel did act: the particles' momenta changed by far more than their sum.
     double changed = 0.0;
     const auto& p = sim.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) changed += p.mass[i] * (p.velocity[i] - v0[p.id[i]]).norm();
+    double fastest = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      changed += p.mass[i] * (p.velocity[i] - v0[p.id[i]]).norm();
+      fastest = std::max(fastest, p.velocity[i].norm());
+    }
     CHECK(changed > 1e-3 * scale);
+    // And the drop stayed a liquid: stirred at 0.05 m/s a component, no particle runs away.
+    CHECK(fastest < 1.0);
   }
 }
 
@@ -90,17 +99,23 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     for (auto e : extra) v.push_back(e);
     return sorted(v);
   };
-  // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first).
-  auto drop = [&](std::initializer_list<const char*> extra) {
+  // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first) and
+  // shifts the particles of pairs (the gated shift).
+  auto unshifted = [&](std::initializer_list<const char*> extra) {
     auto v = with(kdk_core, extra);
     for (auto e : {"apply_density_diffusion", "density_diffusion", "density_gradient"}) v.push_back(e);
+    return sorted(v);
+  };
+  auto drop = [&](std::initializer_list<const char*> extra) {
+    auto v = unshifted(extra);
+    for (auto e : {"apply_shift", "particle_shift"}) v.push_back(e);
     return sorted(v);
   };
   // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
   CHECK(graph_of<2>("still-drop", {}) == drop({"cohesion"}));
   // Without surface tension there is no cohesion stage either; without δ-SPH no diffusion.
   CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == drop({}));
-  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}}) == with(kdk_core, {"cohesion"}));
+  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}, {"shifting", "0"}}) == with(kdk_core, {"cohesion"}));
   // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
   CHECK(graph_of<2>("still-drop", {{"tension_diagnostics", "true"}}) ==
         drop({"cohesion", "tension_density"}));
@@ -118,23 +133,23 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   CHECK(graph_of<2>("laplace", undamped) == drop({"cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
   // δ-SPH's Fourtakas form needs no gradient.
-  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}}) ==
+  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"shifting", "0"}}) ==
         with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "gravity", "wall_forces"}));
-  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "2"}}) ==
-        drop({"apply_shift", "cohesion", "gravity", "particle_shift", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
         drop({"cohesion", "gravity", "wall_forces", "wall_pressure"}));
   CHECK(graph_of<2>("drop-on-wall", {{"tait_tension", "clip"}, {"artificial_stress", "0.2"},
                                      {"wall_friction", "tangential"}}) ==
         drop({"cohesion", "gravity", "wall_forces"}));
   // The Verlet graph has one update stage and no density drift stage.
-  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}}) ==
+  CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}}) ==
         sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
                 "time_step", "verlet_update"}));
-  // Verlet integrates the diffusion as part of the density rate.
+  // Verlet integrates the diffusion as part of the density rate; the shift closes its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
-        sorted({"accelerations", "add_density_diffusion", "cohesion", "continuity", "density_diffusion",
-                "density_gradient", "equation_of_state", "fluid_forces", "neighbours", "time_step", "verlet_update"}));
+        sorted({"accelerations", "add_density_diffusion", "apply_shift", "cohesion", "continuity",
+                "density_diffusion", "density_gradient", "equation_of_state", "fluid_forces", "neighbours",
+                "particle_shift", "time_step", "verlet_update"}));
 }
 
 TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, Vec<3>) {

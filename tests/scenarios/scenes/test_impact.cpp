@@ -11,7 +11,11 @@
 // 1.6313 → 1.6617 (+1.9%), 1691 → 1686 steps; 3D φ_max 1.3466 → 1.3578 (+0.8%), 547 → 546 steps.
 // Cohesion became once per pair, summed in fixed point (engine/fixed_point_sum.hpp), and the
 // fluid partners of a row were re-ordered (j < i first): rounding only, φ_max moved by 1.6e-11
-// in 2D and 2e-16 in 3D, the checksums changed, the step counts did not.
+// in 2D and 2e-16 in 3D, the checksums changed, the step counts did not. Shifting gated on pairs
+// (A = 12, 0.7 dx) became the drop scenes' default (docs/fast-impacts.md): a physics change. It
+// opens the pairs these coarse runs form (clumped peak 1.6% → 0.32% in 2D, 6.2% → 0.39% in 3D), so
+// 2D φ_max 1.6617 → 1.6039 (−3.5%) at 3.55 → 3.10 ms, 1686 → 1690 steps; 3D φ_max 1.3578 → 1.3558
+// (−0.15%) at 2.95 → 3.00 ms, 546 → 547 steps.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -29,20 +33,20 @@ nlohmann::json run_impact(int dim, const char* dx) {
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.661705845174588).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.549826722472601).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 1686);
-  CHECK(s["checksum"].get<std::string>() == "cff54ec4c1a44032");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9667742024338437).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6039155728790677).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.1005127437937827).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 1690);
+  CHECK(s["checksum"].get<std::string>() == "4a83c8a8b6f1b5b1");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9890358908999597).epsilon(1e-12));
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.357789420098342).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.948558546646241).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 546);
-  CHECK(s["checksum"].get<std::string>() == "7bccefdb3b221e85");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.416450070846972).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.355824813957974).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.0002696999172622).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 547);
+  CHECK(s["checksum"].get<std::string>() == "e239ddc92b427a80");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.419566133107563).epsilon(1e-12));
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
@@ -74,9 +78,11 @@ TEST_CASE("impact measurements: restitution at lift-off, the wall's compression 
   CHECK(v_liftoff - v_final == doctest::Approx(g * flight).epsilon(0.1));
   CHECK(rebound["restitution"].get<double>() == doctest::Approx(v_liftoff / v_contact));
   // The wall's particles store compression energy while the drop presses on them (booked as
-  // dissipated before it was counted) and give all of it back once the drop has left.
+  // dissipated before it was counted) and give it back once the drop has left. Not to the last
+  // bit: a wall particle whose density (continuity, floored at ρ0) is still above ρ0 when its last
+  // fluid partner leaves keeps that density; with the gated shift one does here, 5e-8 of the peak.
   const auto& energy = s["impact"]["energy_J"];
   CHECK(energy["peak_wall_internal"].get<double>() > 1e-3 * energy["kinetic_at_contact"].get<double>());
   CHECK(energy["peak_wall_internal"].get<double>() < 0.2 * energy["kinetic_at_contact"].get<double>());
-  CHECK(energy["final_wall_internal"].get<double>() == 0.0);
+  CHECK(energy["final_wall_internal"].get<double>() < 1e-6 * energy["peak_wall_internal"].get<double>());
 }
