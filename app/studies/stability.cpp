@@ -17,6 +17,9 @@ struct Case {
   int dim;
   Overrides overrides;
   std::string policy;  // the time-step policy, as the table states it
+  // Why the case is meant to fail, or empty where it is meant to run stably: the table sets each
+  // outcome against it.
+  std::string meant_to_fail = {};
 };
 
 std::vector<Case> cases() {
@@ -51,15 +54,21 @@ std::vector<Case> cases() {
   // The kernel claim on the scenes themselves: clumping of a drop at rest (10 ms) and of the impact.
   const Overrides still{{"dx", "0.08e-3"}, {"t_end", "10e-3"}, {"frame_every", "0"}};
   for (const char* kernel : {"quintic-mod", "cubic"}) {
-    c.push_back({fmt::format("drop at rest, {} pressure kernel", kernel), "still-drop", 2, with(still, {{"kernel", kernel}}), "adaptive"});
-    c.push_back({fmt::format("impact, {} pressure kernel", kernel), "impact", 2, with(impact2d, {{"kernel", kernel}}), "adaptive"});
+    const std::string why = kernel == std::string("cubic") ? "the kernel claim's other side: the cubic B-spline pairs" : "";
+    c.push_back({fmt::format("drop at rest, {} pressure kernel", kernel), "still-drop", 2, with(still, {{"kernel", kernel}}), "adaptive", why});
+    c.push_back({fmt::format("impact, {} pressure kernel", kernel), "impact", 2, with(impact2d, {{"kernel", kernel}}), "adaptive", why});
   }
+  // Verlet integrates δ-SPH's diffusion inside its leapfrogged density rate, which is unstable
+  // above cfl 0.1 (docs/stability.md); kick-drift-kick applies it once a step.
   for (const char* integrator : {"kdk", "verlet"})
     for (const char* cfl : {"0.1", "0.2", "0.4"}) {
+      const std::string why = integrator == std::string("verlet") && cfl != std::string("0.1")
+                                  ? "Verlet with delta-SPH past its limit (cfl 0.1)"
+                                  : "";
       c.push_back({fmt::format("undamped oscillating drop, {}, cfl {}", integrator, cfl), "oscillation", 2,
-                   with(oscillation, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl)});
+                   with(oscillation, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl), why});
       c.push_back({fmt::format("impact, {}, cfl {}", integrator, cfl), "impact", 2,
-                   with(impact2d, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl)});
+                   with(impact2d, {{"integrator", integrator}, {"cfl", cfl}}), fmt::format("adaptive, cfl {}", cfl), why});
     }
   return c;
 }
@@ -104,15 +113,16 @@ class Stability final : public Study {
     std::vector<Unit> units;
     for (const auto& c : cases())
       units.push_back(run_unit_spec(fmt::format("case{:02d}", units.size()), c.scene, c.dim, c.overrides,
-                                    {{"case", c.name}, {"policy", c.policy}}));
+                                    {{"case", c.name}, {"policy", c.policy}, {"meant_to_fail", c.meant_to_fail}}));
     return units;
   }
 
   int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override {
     engine::io::CsvTable table({"case", "scene", "dim", "parameters", "time_step_policy", "steps", "limiting_criterion",
                                 "max_density_error", "energy_drift", "min_pair_distance_over_dx", "clumped_fraction",
-                                "phi_max", "outcome"});
+                                "phi_max", "outcome", "meant_to_fail", "as_meant"});
     nlohmann::json rows = nlohmann::json::array();
+    int not_as_meant = 0;
     for (const auto& [unit, folder, s] : results) {
       const std::string name = unit.spec["case"].get<std::string>(), scene = unit.spec["scene"].get<std::string>();
       const Overrides overrides = overrides_of(unit.spec);
@@ -123,6 +133,9 @@ class Stability final : public Study {
         if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
       const auto& f = s["final_state"];
       const std::string result = outcome(s);
+      const std::string why = unit.spec["meant_to_fail"].get<std::string>();
+      const bool as_meant = (result == "stable") == why.empty();
+      not_as_meant += as_meant ? 0 : 1;
       table.add_text_row({name, scene, std::to_string(unit.spec["dim"].get<int>()), parameters,
                           unit.spec["policy"].get<std::string>(), std::to_string(s["steps"].get<long>()),
                           most_frequent_limit(s["dt_limited_by"]), format_number(f["max_density_error"].get<double>()),
@@ -130,12 +143,13 @@ class Stability final : public Study {
                           f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
                           format_number(f["clumped_fraction"].get<double>()),
                           s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
-                          result});
-      rows.push_back({{"case", name}, {"outcome", result}, {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});
-      fmt::print("{:<60} {}\n", name, result);
+                          result, why.empty() ? "-" : why, as_meant ? "yes" : "no"});
+      rows.push_back({{"case", name}, {"outcome", result}, {"meant_to_fail", why}, {"as_meant", as_meant},
+                      {"steps", s["steps"]}, {"wall_time_s", s["wall_time_s"]}});
+      fmt::print("{:<60} {}{}\n", name, result, as_meant ? "" : "  (NOT as meant)");
     }
     table.write(options.out / "stability.csv");
-    engine::io::write_atomically(options.out / "summary.json", nlohmann::json{{"cases", rows}}.dump(2) + "\n");
+    engine::io::write_atomically(options.out / "summary.json", nlohmann::json{{"cases", rows}, {"not_as_meant", not_as_meant}}.dump(2) + "\n");
     return 0;
   }
 };

@@ -2,6 +2,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/io/atomic_file.hpp"
@@ -32,6 +33,50 @@ struct Parabola {
 Parabola fit_parabola(const std::vector<double>& x, const std::vector<double>& y) {
   const scenarios::Polynomial p = scenarios::fit_polynomial(x, y, 2);
   return {p.c[0], p.c[1], p.c[2], p.r_squared};
+}
+
+// One ν' for every row (issue 16's column): each row's φ_max(ν') interpolated linearly on log ν'
+// between the runs it made (the paper's ν' and the calibration's), and the ν' of the smallest
+// worst error over the range every row covers, searched on a grid of 1000 points. An estimate:
+// `sphdrop run impact --set nu_wall=…` on each row checks it.
+struct RowRuns {
+  double phi_experiment;
+  std::vector<std::pair<double, double>> log_nu_phi;  // sorted by log10 ν'
+};
+
+double interpolate(const std::vector<std::pair<double, double>>& xy, double x) {
+  const auto hi = std::lower_bound(xy.begin(), xy.end(), std::pair{x, -1e300});
+  if (hi == xy.begin()) return hi->second;
+  const auto lo = hi - 1;
+  if (hi == xy.end()) return lo->second;
+  return lo->second + (hi->second - lo->second) * (x - lo->first) / (hi->first - lo->first);
+}
+
+nlohmann::json one_wall_viscosity(std::vector<RowRuns> rows) {
+  double from = -1e300, to = 1e300;
+  for (auto& r : rows) {
+    std::sort(r.log_nu_phi.begin(), r.log_nu_phi.end());
+    from = std::max(from, r.log_nu_phi.front().first), to = std::min(to, r.log_nu_phi.back().first);
+  }
+  if (rows.empty() || from > to) return nullptr;
+  auto errors_at = [&](double x) {
+    std::vector<double> e;
+    for (const auto& r : rows) e.push_back(interpolate(r.log_nu_phi, x) / r.phi_experiment - 1.0);
+    return e;
+  };
+  auto worst = [](const std::vector<double>& e) {
+    double w = 0.0;
+    for (double v : e) w = std::max(w, std::abs(v));
+    return w;
+  };
+  double best = from;
+  for (int k = 0; k <= 1000; ++k) {
+    const double x = from + (to - from) * k / 1000.0;
+    if (worst(errors_at(x)) < worst(errors_at(best))) best = x;
+  }
+  const std::vector<double> e = errors_at(best);
+  return {{"nu_wall", std::pow(10.0, best)}, {"errors", e}, {"worst_error", worst(e)},
+          {"method", "interpolated on log nu' between each row's runs; an estimate"}};
 }
 
 constexpr double rho = 1000.0, sigma = 0.072, d0 = 2.18e-3;  // the table's fluid and drop
@@ -76,6 +121,7 @@ class Table1 final : public Study {
                                 "phi_max_sphdrop_paper_nu", "error_paper_nu", "phi_max_sphdrop_calibrated",
                                 "error_calibrated", "nu_wall_calibrated", "verdict"});
     std::vector<double> v0s, calibrated, paper_v0, paper_nu;
+    std::vector<RowRuns> runs;
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [unit, folder, s] : results) {
       const auto& row = unit.spec;
@@ -92,6 +138,10 @@ class Table1 final : public Study {
                       {"converged", s["converged"]}, {"verdict", verdict}});
       if (s["converged"].get<bool>()) v0s.push_back(v0), calibrated.push_back(fit_nu);
       paper_v0.push_back(v0), paper_nu.push_back(row["nu_paper"].get<double>());
+      RowRuns r{phi_experiment, {{std::log10(row["nu_paper"].get<double>()), at_paper}}};
+      for (const auto& run : s["runs"])
+        r.log_nu_phi.emplace_back(std::log10(run["nu_wall"].get<double>()), run["phi_max"].get<double>());
+      runs.push_back(std::move(r));
     }
     table.write(options.out / "table1.csv");
     nlohmann::json summary = {{"rows", rows}};
@@ -104,6 +154,11 @@ class Table1 final : public Study {
       fmt::print("Fig. 5: calibrated nu' = {:.4g} + {:.4g} v0 + {:.4g} v0^2 (R^2 = {:.3f}); the paper's: "
                  "{:.4g} + {:.4g} v0 + {:.4g} v0^2 (R^2 = {:.3f})\n", p.a, p.b, p.c, p.r_squared, q.a, q.b, q.c, q.r_squared);
     }
+    summary["one_nu_wall_estimate"] = one_wall_viscosity(runs);
+    if (!summary["one_nu_wall_estimate"].is_null())
+      fmt::print("One nu' for every row (estimate): {:.3g} m^2/s, worst error {:.1f}%\n",
+                 summary["one_nu_wall_estimate"]["nu_wall"].get<double>(),
+                 100.0 * summary["one_nu_wall_estimate"]["worst_error"].get<double>());
     engine::io::write_atomically(options.out / "summary.json", summary.dump(2) + "\n");
     fmt::print("{}", table.text());
     make_plot("plot_table1.py", {options.out.string()});

@@ -1,9 +1,10 @@
 // Table 1's tables (app/studies/table1.cpp's collect): from its units' results, without running
 // them, table1.csv holds one row a Weber number with the errors against the experiment computed
 // from the units' φ_max, the verdict text read back as written, and summary.json the Fig. 5
-// parabolas through the calibrated ν' and the paper's.
+// parabolas through the calibrated ν' and the paper's, and the one ν' for every row.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "app/studies/study.hpp"
@@ -29,7 +30,8 @@ TEST_CASE("table1 collect: one row a unit, errors from the units' phi_max, the v
     results.push_back({unit, options.out / unit.name,
                        {{"phi_max_sphdrop_paper_nu", 1.1 * phi}, {"phi_max_sphdrop_calibrated", 0.98 * phi},
                         {"nu_wall_calibrated", 2.0 * nu}, {"converged", true},
-                        {"verdict", "converged, \"within\" 0.004"}}});
+                        {"verdict", "converged, \"within\" 0.004"},
+                        {"runs", {{{"nu_wall", 2.0 * nu}, {"phi_max", 0.98 * phi}}}}}});
   }
   REQUIRE(study->collect(options, results) == 0);
 
@@ -58,5 +60,39 @@ TEST_CASE("table1 collect: one row a unit, errors from the units' phi_max, the v
     CHECK(fit[c].get<double>() == doctest::Approx(2.0 * paper[c].get<double>()).epsilon(1e-9));
   }
   CHECK(fit["r_squared"].get<double>() == doctest::Approx(paper["r_squared"].get<double>()).epsilon(1e-9));
+  std::filesystem::remove_all(options.out);
+}
+
+TEST_CASE("table1 collect: the one nu' for every row is where the worst error is smallest") {
+  const app::studies::Study* study = app::studies::find_study("table1");
+  REQUIRE(study);
+  app::studies::StudyOptions options;
+  options.out = test::scratch_folder("table1-one-nu");
+  options.quiet = true;
+  std::filesystem::create_directories(options.out);
+  const auto units = study->units(options);
+  REQUIRE(units.size() == 5);
+  // Every row's error falls linearly in log10 ν' with one slope, each shifted by s_k:
+  // e_k = s_k − 0.05 (log10 ν' + 2). The worst |e_k| is smallest where the line's middle, the mean
+  // of the largest and smallest shift (0 here), is zero: ν' = 1e-2, worst error 0.02.
+  const double shift[] = {0.02, 0.0, -0.02, 0.01, -0.01};
+  std::vector<app::studies::UnitResult> results;
+  for (std::size_t k = 0; k < units.size(); ++k) {
+    const double phi = units[k].spec["phi_experiment"].get<double>(), nu = units[k].spec["nu_paper"].get<double>();
+    auto phi_at = [&](double nu_wall) { return phi * (1.0 + shift[k] - 0.05 * (std::log10(nu_wall) + 2.0)); };
+    results.push_back({units[k], options.out / units[k].name,
+                       {{"phi_max_sphdrop_paper_nu", phi_at(nu)}, {"phi_max_sphdrop_calibrated", phi},
+                        {"nu_wall_calibrated", nu}, {"converged", true}, {"verdict", "converged"},
+                        {"runs", {{{"nu_wall", 1e-4}, {"phi_max", phi_at(1e-4)}}, {{"nu_wall", 1.0}, {"phi_max", phi_at(1.0)}}}}}});
+  }
+  REQUIRE(study->collect(options, results) == 0);
+  std::ifstream in(options.out / "summary.json");
+  const auto one = nlohmann::json::parse(in)["one_nu_wall_estimate"];
+  REQUIRE(one.is_object());
+  // On a grid of 1000 steps over log10 ν' ∈ [−4, 0] the point −2 is a grid point.
+  CHECK(one["nu_wall"].get<double>() == doctest::Approx(1e-2).epsilon(1e-9));
+  CHECK(one["worst_error"].get<double>() == doctest::Approx(0.02).epsilon(1e-9));
+  for (std::size_t k = 0; k < units.size(); ++k)
+    CHECK(one["errors"][k].get<double>() == doctest::Approx(shift[k]).epsilon(1e-9));
   std::filesystem::remove_all(options.out);
 }
