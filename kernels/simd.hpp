@@ -72,7 +72,9 @@ inline Batch gather(const double* base, const std::uint32_t* index, int stride) 
 #if defined(__AVX512F__)
   const __m256i offsets = _mm256_mullo_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)),
                                              _mm256_set1_epi32(stride));
-  return Batch(_mm512_i32gather_pd(offsets, base, 8));
+  // The masked form from a zeroed source: the plain one starts from an undefined register, which
+  // GCC 12 reports as maybe-uninitialized wherever the gather is inlined.
+  return Batch(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, offsets, base, 8));
 #else
   return Batch([&](auto l) { return base[static_cast<std::size_t>(stride) * index[l]]; });
 #endif

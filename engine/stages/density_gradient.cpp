@@ -1,6 +1,7 @@
 #include "density_gradient.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -13,29 +14,43 @@ namespace sph::engine {
 namespace {
 // |det L| below this share of (tr L / D)^D: L is too close to singular to invert.
 constexpr double singular_share = 1e-3;
+
+// The entries (row, column) of L's lower triangle, column by column: L is symmetric, so the pair
+// loop sums these D(D+1)/2 and not all D².
+template <int D>
+constexpr auto lower_triangle() {
+  std::array<std::pair<int, int>, D*(D + 1) / 2> entries{};
+  std::size_t k = 0;
+  for (int column = 0; column < D; ++column)
+    for (int row = column; row < D; ++row) entries[k++] = {row, column};
+  return entries;
+}
 }  // namespace
 
 template <int D, class Kernel>
 void density_gradient(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
                       std::span<const Vec<D>> position, std::span<const double> mass,
                       std::span<const double> density, std::span<Vec<D>> gradient) {
+  static constexpr auto lower = lower_triangle<D>();
+  using Entries = std::make_index_sequence<lower.size()>;
   gather_pairs<D>(
       range, list, Segment::FluidNear, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
         const Batch density_j = p.gather(density);
         const Batch weight = p.gather(mass) / density_j * gradient_factor(W, p);  // V_j F
-        // Σ V_j (ρ_j − ρ_i) F x_ij, and the columns of −Σ V_j F x_ij x_ijᵀ.
-        return [&]<std::size_t... d>(std::index_sequence<d...>) {
-          return std::tuple{(weight * (density_j - density[p.i])) * p.xij, ((-weight * p.xij[d]) * p.xij)...};
-        }(std::make_index_sequence<D>{});
+        // Σ V_j (ρ_j − ρ_i) F x_ij, and the lower triangle of −Σ V_j F x_ij x_ijᵀ.
+        return [&]<std::size_t... k>(std::index_sequence<k...>) {
+          return std::tuple{(weight * (density_j - density[p.i])) * p.xij,
+                            ((-weight * p.xij[lower[k].second]) * p.xij[lower[k].first])...};
+        }(Entries{});
       },
       [&](std::size_t i, const auto& sums) {
         gradient[i] = Vec<D>::Zero();
         if (kind[i] != Kind::Fluid) return;
         Eigen::Matrix<double, D, D> L;
-        [&]<std::size_t... d>(std::index_sequence<d...>) {
-          ((L.col(d) = std::get<d + 1>(sums)), ...);
-        }(std::make_index_sequence<D>{});
+        [&]<std::size_t... k>(std::index_sequence<k...>) {
+          ((L(lower[k].first, lower[k].second) = L(lower[k].second, lower[k].first) = std::get<k + 1>(sums)), ...);
+        }(Entries{});
         const double scale = L.trace() / D;
         if (!(scale > 0.0) || L.determinant() < singular_share * std::pow(scale, D)) return;
         gradient[i] = L.ldlt().solve(std::get<0>(sums));
