@@ -30,6 +30,7 @@ void Derivatives<D>::resize(std::size_t n) {
   pressure_over_density2.assign(n, 0.0);
   tension_over_density2.assign(n, 0.0);
   diffusion_rate.assign(n, 0.0);
+  nearest_fluid_partner.assign(n, 0.0);
   for (auto* v : {&density_gradient, &drag_normal, &shift, &fluid_acceleration, &wall_acceleration, &cohesion_acceleration,
                   &adhesion_acceleration, &acceleration})
     v->assign(n, Vec<D>::Zero());
@@ -281,12 +282,12 @@ void Simulation<D>::build_graph() {
         fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, particles_.position,
                         particles_.velocity, particles_.mass, particles_.density, particles_.pressure,
                         derivatives_.pressure_over_density2, derivatives_.tension_over_density2,
-                        derivatives_.fluid_acceleration);
+                        derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
     }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure", "pressure_over_density2",
                   "tension_over_density2"},
-        .writes = {"fluid_acceleration"}});
+        .writes = {"fluid_acceleration", "nearest_fluid_partner"}});
     std::vector<std::span<const Vec<D>>> contributions{derivatives_.fluid_acceleration};
     Fields contribution_fields{"fluid_acceleration"};
 
@@ -394,9 +395,11 @@ void Simulation<D>::build_graph() {
       graph_.add("particle_shift", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           particle_shift<D>(r, list_, W, shifting, last_step_.dt, particles_.kind, particles_.position,
-                            particles_.velocity, particles_.mass, particles_.density, derivatives_.shift);
+                            particles_.velocity, particles_.mass, particles_.density,
+                            derivatives_.nearest_fluid_partner, derivatives_.shift);
         });
-      }, {.reads = {"list", "step", "kind", "position", "velocity", "mass", "density"}, .writes = {"shift"}});
+      }, {.reads = {"list", "step", "kind", "position", "velocity", "mass", "density", "nearest_fluid_partner"},
+          .writes = {"shift"}});
       graph_.add("apply_shift", [=, this] {
         for_blocks(n, [&](IndexRange r) { apply_shift<D>(r, particles_.kind, derivatives_.shift, particles_.position); });
         check_finite("apply_shift", "position", doubles(particles_.position), D);
@@ -468,6 +471,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"diffusion_rate", {bytes(d.diffusion_rate)}},
           {"density_gradient", {bytes(d.density_gradient)}},
           {"drag_normal", {bytes(d.drag_normal)}},
+          {"nearest_fluid_partner", {bytes(d.nearest_fluid_partner)}},
           {"shift", {bytes(d.shift)}},
           {"fluid_acceleration", {bytes(d.fluid_acceleration)}},
           {"wall_acceleration", {bytes(d.wall_acceleration)}},

@@ -30,6 +30,7 @@ struct Derivatives {
   std::vector<double> diffusion_rate;          // δ-SPH dρ/dt, kg/(m³ s), where the model diffuses density
   std::vector<Vec<D>> density_gradient;     // δ-SPH's renormalised ⟨∇ρ⟩ (Antuono form), kg/m⁴
   std::vector<Vec<D>> drag_normal;          // the wall's unit normal, where the drag is tangential only
+  std::vector<double> nearest_fluid_partner;   // distance to the nearest fluid partner within the pressure kernel, m
   std::vector<Vec<D>> shift;                // particle shifting's displacement at the end of the step, m
   std::vector<Vec<D>> fluid_acceleration;   // pressure + viscosity between fluid particles (+ g)
   std::vector<Vec<D>> wall_acceleration;    // wall pressure (+ explicit wall drag)
@@ -40,7 +41,7 @@ struct Derivatives {
   template <class F>
   void for_each_array(F&& f) {
     f(density_rate), f(drag_rate), f(pressure_over_density2), f(tension_over_density2), f(diffusion_rate),
-        f(density_gradient), f(drag_normal), f(shift), f(fluid_acceleration), f(wall_acceleration), f(cohesion_acceleration), f(adhesion_acceleration),
+        f(nearest_fluid_partner), f(density_gradient), f(drag_normal), f(shift), f(fluid_acceleration), f(wall_acceleration), f(cohesion_acceleration), f(adhesion_acceleration),
         f(acceleration);
   }
 };

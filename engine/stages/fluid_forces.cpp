@@ -14,7 +14,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
-                  std::span<Vec<D>> acceleration) {
+                  std::span<Vec<D>> acceleration, std::span<double> nearest_fluid_partner) {
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
   const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
   // Everything but the pressure: viscosity, and the artificial stress where it is on.
@@ -44,9 +44,11 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
           BatchVec<D> a = sum_form(p, F, mass_j);
           a += other_terms(p, F, mass_j, density_j);
-          return a;
+          return std::tuple{a, Smallest{p.r}};
         },
-        [&](std::size_t i, const Vec<D>& a) { acceleration[i] = a; });
+        [&](std::size_t i, const std::tuple<Vec<D>, double>& sums) {
+          std::tie(acceleration[i], nearest_fluid_partner[i]) = sums;
+        });
     return;
   }
   // Both pressure forms and C_i, the form chosen per particle once its sums are known.
@@ -58,10 +60,11 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
         const BatchVec<D> difference =
             (-mass_j * (p.gather(pressure) - pressure[i]) / (density[i] * density_j) * F) * p.xij;
         return std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
-                          mass_j / density_j * W.W(p.r)};
+                          mass_j / density_j * W.W(p.r), Smallest{p.r}};
       },
-      [&](std::size_t i, const std::tuple<Vec<D>, Vec<D>, Vec<D>, double>& sums) {
-        const auto& [others, sum, difference, neighbour_concentration] = sums;
+      [&](std::size_t i, const std::tuple<Vec<D>, Vec<D>, Vec<D>, double, double>& sums) {
+        const auto& [others, sum, difference, neighbour_concentration, nearest] = sums;
+        nearest_fluid_partner[i] = nearest;
         const double concentration = neighbour_concentration + mass[i] / density[i] * W.W(0.0);
         const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
         acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
@@ -75,7 +78,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                    std::span<const Vec<D>>, std::span<const Vec<D>>,            \
                                    std::span<const double>, std::span<const double>,            \
                                    std::span<const double>, std::span<const double>,            \
-                                   std::span<const double>, std::span<Vec<D>>);
+                                   std::span<const double>, std::span<Vec<D>>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

@@ -20,9 +20,10 @@
 
 namespace sph::engine {
 
-// With `gate` > 0 only particles with a fluid partner closer than `gate` are shifted: the shift
-// opens pairs where they form and leaves a liquid without pairs (a drop at rest or oscillating)
-// untouched, its surface included.
+// With `gate` > 0 only particles with a fluid partner closer than `gate` are shifted (the nearest
+// fluid partner comes from the fluid-force stage, which visits the same pairs): the shift opens
+// pairs where they form and leaves a liquid without pairs (a drop at rest or oscillating)
+// untouched, its surface included, at no cost for the particles it leaves alone.
 struct ParticleShift {
   double coefficient;   // A
   double reference_W;   // W(dx)
@@ -34,7 +35,8 @@ struct ParticleShift {
 template <int D, class Kernel>
 void particle_shift(IndexRange range, const NeighbourList& list, const Kernel& W, const ParticleShift& shift, double dt,
                     std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                    std::span<const double> mass, std::span<const double> density, std::span<Vec<D>> displacement);
+                    std::span<const double> mass, std::span<const double> density,
+                    std::span<const double> nearest_fluid_partner, std::span<Vec<D>> displacement);
 
 template <int D>
 void apply_shift(IndexRange range, std::span<const Kind> kind, std::span<const Vec<D>> displacement,

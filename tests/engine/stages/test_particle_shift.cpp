@@ -3,6 +3,8 @@
 // the shift also moves the particles around the pair.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "engine/cell_list.hpp"
@@ -31,10 +33,15 @@ TEST_CASE("particle shift: with a pair gate only the paired particles move, and 
   engine::NeighbourList list;
   engine::build_neighbour_list<2>(cells, x, kind, W.support(), 0.0, list);
 
+  // Each particle's nearest fluid partner, as the fluid-force stage reports it.
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && (x[i] - x[j]).norm() < W.support()) nearest[i] = std::min(nearest[i], (x[i] - x[j]).norm());
   const auto shifted = [&](double gate) {
     const engine::ParticleShift shift{6.0, W.W(dx), 0.1 * dx, gate};
     std::vector<Vec<2>> d(n);
-    engine::particle_shift<2>(engine::IndexRange{0, n}, list, W, shift, 1e-6, kind, x, v, mass, density, d);
+    engine::particle_shift<2>(engine::IndexRange{0, n}, list, W, shift, 1e-6, kind, x, v, mass, density, nearest, d);
     return d;
   };
   const auto gated = shifted(0.7 * dx), all = shifted(0.0);

@@ -58,14 +58,20 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   const engine::ViscosityModel viscosity{0.0, 0.01 * h * h};
   const double eps = 0.2;
   std::vector<Vec<3>> a(2);
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a);
+  std::vector<double> nearest(2);
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a,
+                          nearest);
   const double r = 0.6 * dx, f = W.W(r) / W.W(dx);
+  // The stage also reports each particle's nearest fluid partner: the other one, 0.6 dx away.
+  CHECK(nearest[0] == doctest::Approx(r).epsilon(1e-14));
+  CHECK(nearest[1] == doctest::Approx(r).epsilon(1e-14));
   const double expected = m * eps * (2.0e-3 + 1.0e-3) * std::pow(f, 4) * std::abs(W.dW(r));
   // Particle 0 is pushed away from 1 (towards −x), 1 the other way, equally (momentum).
   CHECK(a[0][0] == doctest::Approx(-expected));
   CHECK(a[1][0] == doctest::Approx(expected));
   // Without ε the same tension field does nothing through the pressure kernel's stress term.
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a);
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a,
+                          nearest);
   CHECK(a[0].norm() == 0.0);
 }
 
@@ -79,7 +85,10 @@ TEST_CASE("tensile instability control: a uniform tension pulls no pair together
   const auto forces = [&](const std::vector<double>& p, const engine::TensileControl& control) {
     const std::vector<double> p_rho2{p[0] / (rho[0] * rho[0]), p[1] / (rho[1] * rho[1])};
     std::vector<Vec<3>> a(2);
-    engine::fluid_forces<3>({0, 2}, list, W, viscosity, {}, control, kind, x, v, mass, rho, p, p_rho2, none, a);
+    std::vector<double> nearest(2);
+    engine::fluid_forces<3>({0, 2}, list, W, viscosity, {}, control, kind, x, v, mass, rho, p, p_rho2, none, a,
+                            nearest);
+    CHECK(nearest[0] == doctest::Approx(0.6 * dx).epsilon(1e-14));  // the control's pass reports it too
     return a;
   };
   // Two particles alone have C ≈ 0.1: `interior = 0` counts them as inside the liquid.
