@@ -13,13 +13,21 @@
 
 using namespace sph;
 
+namespace {
+// A collect into an emptied scratch folder, without progress output.
+app::studies::StudyOptions quiet_options(const char* folder) {
+  app::studies::StudyOptions options;
+  options.out = test::scratch_folder(folder);
+  options.quiet = true;
+  std::filesystem::create_directories(options.out);
+  return options;
+}
+}  // namespace
+
 TEST_CASE("table1 collect: one row a unit, errors from the units' phi_max, the verdict as written, the Fig. 5 fit") {
   const app::studies::Study* study = app::studies::find_study("table1");
   REQUIRE(study);
-  app::studies::StudyOptions options;
-  options.out = test::scratch_folder("table1-collect");
-  options.quiet = true;
-  std::filesystem::create_directories(options.out);
+  const app::studies::StudyOptions options = quiet_options("table1-collect");
   const auto units = study->units(options);
   REQUIRE(units.size() >= 3);
   // Each unit's result: φ_max 10 % above the experiment's at the paper's ν', 2 % below it
@@ -66,10 +74,7 @@ TEST_CASE("table1 collect: one row a unit, errors from the units' phi_max, the v
 TEST_CASE("table1 collect: the one nu' for every row is where the worst error is smallest") {
   const app::studies::Study* study = app::studies::find_study("table1");
   REQUIRE(study);
-  app::studies::StudyOptions options;
-  options.out = test::scratch_folder("table1-one-nu");
-  options.quiet = true;
-  std::filesystem::create_directories(options.out);
+  const app::studies::StudyOptions options = quiet_options("table1-one-nu");
   const auto units = study->units(options);
   REQUIRE(units.size() == 5);
   // Every row's error falls linearly in log10 ν' with one slope, each shifted by s_k:
