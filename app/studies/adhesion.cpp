@@ -25,7 +25,7 @@ class Adhesion final : public Study {
   }
 
   int collect(const StudyOptions& options, const std::vector<UnitResult>& results) const override {
-    engine::io::CsvTable table({"adhesion", "phi_max", "t_phi_max_ms", "contact_time_ms", "rebound_velocity_m_per_s",
+    engine::io::CsvTable table({"adhesion", "phi_max", "t_phi_max_ms", "contact_time_ms", "liftoff_velocity_m_per_s",
                                 "restitution", "final_com_height_m", "wall_time_s"});
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [unit, folder, s] : results) {
@@ -35,7 +35,7 @@ class Adhesion final : public Study {
       const auto rebound = impact.contains("rebound") ? impact["rebound"] : nlohmann::json::object();
       auto cell = [](const nlohmann::json& v) { return v.is_number() ? format_number(v.get<double>()) : std::string("-"); };
       table.add_text_row({strength, cell(s["phi_max"]), cell(s["t_phi_max_ms"]), cell(s["contact_time_ms"]),
-                          cell(rebound.value("final_com_vertical_velocity_m_per_s", nlohmann::json())),
+                          cell(rebound.value("com_vertical_velocity_at_liftoff_m_per_s", nlohmann::json())),
                           cell(rebound.value("restitution", nlohmann::json())),
                           cell(rebound.value("final_com_height_m", nlohmann::json())), cell(s["wall_time_s"])});
       rows.push_back({{"adhesion", strength}, {"contact_time_ms", s["contact_time_ms"]}, {"left_the_wall", left},
