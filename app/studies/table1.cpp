@@ -69,10 +69,10 @@ nlohmann::json one_wall_viscosity(std::vector<RowRuns> rows) {
     for (double v : e) w = std::max(w, std::abs(v));
     return w;
   };
-  double best = from;
-  for (int k = 0; k <= 1000; ++k) {
-    const double x = from + (to - from) * k / 1000.0;
-    if (worst(errors_at(x)) < worst(errors_at(best))) best = x;
+  double best = from, smallest = worst(errors_at(from));
+  for (int k = 1; k <= 1000; ++k) {
+    const double x = from + (to - from) * k / 1000.0, w = worst(errors_at(x));
+    if (w < smallest) best = x, smallest = w;
   }
   const std::vector<double> e = errors_at(best);
   return {{"nu_wall", std::pow(10.0, best)}, {"errors", e}, {"worst_error", worst(e)},
