@@ -178,7 +178,7 @@ TEST_CASE_TEMPLATE("lattice: kernel sum ~ 1, gradient sum ~ 0 in the interior", 
 
   // The 3h-support quintic spline at h/dx = 1.3/1.5 sees about as many neighbours as the others.
   const double scale = K::support_factor > 2.0 ? 1.0 / 1.5 : 1.0;
-  for (const auto [h_over_dx, sum_bound] : {std::pair{1.3, sum_bound_13}, std::pair{2.0, sum_bound_20}}) {
+  for (const auto& [h_over_dx, sum_bound] : {std::pair{1.3, sum_bound_13}, std::pair{2.0, sum_bound_20}}) {
     const K kernel(h_over_dx * scale * dx);
     const auto at_node = lattice_sums<D>(kernel, dx, node);
     const auto at_off = lattice_sums<D>(kernel, dx, off);
