@@ -21,7 +21,8 @@
 namespace sph::engine {
 
 // With `gate` > 0 only particles with a fluid partner closer than `gate` are shifted (the nearest
-// fluid partner comes from the fluid-force stage, which visits the same pairs): the shift opens
+// fluid partner comes from the fluid-force stage, which visits the same pairs at the same
+// positions in kick-drift-kick, and at the step's starting positions in Verlet): the shift opens
 // pairs where they form and leaves a liquid without pairs (a drop at rest or oscillating)
 // untouched, its surface included, at no cost for the particles it leaves alone.
 struct ParticleShift {
