@@ -13,29 +13,37 @@ std::pair<Vec<D>, Vec<D>> bounding_box(std::span<const Vec<D>> points, double pa
 }
 
 template <int D>
-void CellListSearch<D>::build(std::span<const Vec<D>> points, double max_radius) {
+void CellListSearch<D>::do_build(std::span<const Vec<D>> points, double max_radius, std::span<const Kind> kind) {
   points_ = points;
   const auto [lo, hi] = bounding_box<D>(points, max_radius);
   grid_.emplace(lo, hi, 0.5 * max_radius);
   origin_ = lo;
   const std::size_t cells = grid_->cell_count();
+  const auto fluid = [&](std::size_t i) { return kind.empty() || kind[i] == Kind::Fluid; };  // none given: one run
+  // Counting sort on (cell, fluid first): count each cell's fluid points and its others.
   cell_start_.assign(cells + 1, 0);
+  others_start_.assign(cells, 0);
   cell_of_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     cell_of_[i] = static_cast<std::uint32_t>(grid_->linear(grid_->cell_of(points[i])));
     ++cell_start_[cell_of_[i] + 1];
+    others_start_[cell_of_[i]] += fluid(i);
   }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 0; c < cells; ++c) {
+    cell_start_[c + 1] += cell_start_[c];
+    others_start_[c] += cell_start_[c];
+  }
   sorted_.resize(points.size());
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  fill_.resize(2 * cells);  // the next free slot of each cell's fluid run and of its others' run
+  for (std::size_t c = 0; c < cells; ++c) fill_[2 * c] = cell_start_[c], fill_[2 * c + 1] = others_start_[c];
   for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    sorted_[fill_[2 * cell_of_[i] + !fluid(i)]++] = static_cast<std::uint32_t>(i);
   sorted_points_.resize(points.size());
   for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_points_[k] = points[sorted_[k]];
 }
 
 template <int D>
-void CellListSearch<D>::neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const {
+void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among, std::vector<Neighbour>& out) const {
   const Vec<D>& xi = points_[i];
   const double r2 = radius * radius, cell = grid_->cell_size();
   const int reach = static_cast<int>(std::ceil(radius / cell));
@@ -52,7 +60,9 @@ void CellListSearch<D>::neighbours(std::size_t i, double radius, std::vector<Nei
   };
   auto scan_cell = [&](const std::array<int, D>& c) {
     const std::size_t index = grid_->linear(c);
-    for (std::uint32_t k = cell_start_[index]; k < cell_start_[index + 1]; ++k) {
+    const std::uint32_t first = among == Among::NotFluid ? others_start_[index] : cell_start_[index];
+    const std::uint32_t last = among == Among::Fluid ? others_start_[index] : cell_start_[index + 1];
+    for (std::uint32_t k = first; k < last; ++k) {
       const double d2 = (xi - sorted_points_[k]).squaredNorm();
       if (d2 < r2 && sorted_[k] != i) out.push_back({sorted_[k], d2});
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Cell-list neighbour search: points binned into cells of edge half the largest query radius
-// (counting sort, stable, so each cell lists its points in ascending index). A query scans the
+// (counting sort, stable: each cell lists its fluid points in ascending index, then the others in
+// ascending index, so a query among one kind reads one contiguous run per cell). A query scans the
 // cells within ceil(radius / cell) of the point's own, skipping those whose nearest point is out
 // of reach: with half-radius cells that visits about 40% fewer candidates than radius-sized ones.
 #include <optional>
@@ -13,16 +14,18 @@ namespace sph::engine {
 template <int D>
 class CellListSearch final : public NeighbourSearch<D> {
  public:
-  void build(std::span<const Vec<D>> points, double max_radius) override;
-  void neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const override;
   // The grid the points were binned on (bounding box of the points, padded by one cell).
   const CellGrid<D>& grid() const { return *grid_; }
 
  private:
+  void do_build(std::span<const Vec<D>> points, double max_radius, std::span<const Kind> kind) override;
+  void do_neighbours(std::size_t i, double radius, Among among, std::vector<Neighbour>& out) const override;
+
   std::span<const Vec<D>> points_;
   std::optional<CellGrid<D>> grid_;
   Vec<D> origin_;  // lower corner of cell (0, ..., 0)
   std::vector<std::uint32_t> cell_start_;  // points of cell c: sorted_[cell_start_[c] .. cell_start_[c+1])
+  std::vector<std::uint32_t> others_start_;  // its fluid points end, the others begin, at others_start_[c]
   std::vector<std::uint32_t> sorted_;
   std::vector<Vec<D>> sorted_points_;      // points_[sorted_[k]], so a query reads them contiguously
   std::vector<std::uint32_t> cell_of_, fill_;  // counting-sort scratch, kept between builds

@@ -31,22 +31,28 @@ template <int D>
 KdTreeSearch<D>::~KdTreeSearch() = default;
 
 template <int D>
-void KdTreeSearch<D>::build(std::span<const Vec<D>> points, double) {
+void KdTreeSearch<D>::do_build(std::span<const Vec<D>> points, double, std::span<const Kind> kind) {
   tree_->cloud.points = points;
+  kind_ = kind;
   tree_->index = std::make_unique<typename Tree::Index>(D, tree_->cloud,
                                                         nanoflann::KDTreeSingleIndexAdaptorParams(16));
 }
 
 template <int D>
-void KdTreeSearch<D>::neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const {
+void KdTreeSearch<D>::do_neighbours(std::size_t i, double radius, Among among, std::vector<Neighbour>& out) const {
   std::vector<std::pair<std::uint32_t, double>> found;
   const Vec<D>& xi = tree_->cloud.points[i];
   // nanoflann 1.4 with an L2 metric takes the *squared* radius, and keeps d² < radius².
   nanoflann::SearchParams params;
   params.sorted = false;
   tree_->index->radiusSearch(xi.data(), radius * radius, found, params);
+  // The reference search filters by kind after the query.
+  const auto wanted = [&](std::uint32_t j) {
+    if (among == Among::All) return true;
+    return (kind_[j] == Kind::Fluid) == (among == Among::Fluid);
+  };
   for (const auto& [j, d2] : found)
-    if (j != i) out.push_back({j, d2});
+    if (j != i && wanted(j)) out.push_back({j, d2});
 }
 
 template <int D>

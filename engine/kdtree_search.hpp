@@ -12,12 +12,13 @@ class KdTreeSearch final : public NeighbourSearch<D> {
  public:
   KdTreeSearch();
   ~KdTreeSearch() override;
-  void build(std::span<const Vec<D>> points, double max_radius) override;
-  void neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const override;
-
  private:
+  void do_build(std::span<const Vec<D>> points, double max_radius, std::span<const Kind> kind) override;
+  void do_neighbours(std::size_t i, double radius, Among among, std::vector<Neighbour>& out) const override;
+
   struct Tree;
   std::unique_ptr<Tree> tree_;
+  std::span<const Kind> kind_;
 };
 
 extern template class KdTreeSearch<2>;

@@ -34,20 +34,22 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       auto& row = blk.rows[i - first];
       row.begin = row.fluid_begin = row.wide_begin = row.end = row.upper_begin = row.upper_end = blk.index.size();
       if (kind[i] == Kind::Removed) continue;
-      found.clear();
-      // A wall row holds narrow partners only: its query need not reach the wide radius (in 3D
-      // at h/dx = 2 that is a fifth of the volume, and the wall has most of the particles).
-      search.neighbours(i, kind[i] == Kind::Fluid ? query_radius : narrow_radius, found);
-      // One pass: wall partners go straight in, fluid ones into their groups, appended in order.
+      // A fluid row: its wall partners within the narrow radius, then its fluid partners out to
+      // the wide one, each in the search's order (the order a query among all points gives them).
+      // A wall row: its fluid partners within the narrow radius.
       for (auto& g : group) g.clear();
       const bool fluid_row = kind[i] == Kind::Fluid, wide_row = fluid_row && wide_radius > narrow_radius;
+      if (fluid_row) {
+        found.clear();
+        search.neighbours(i, narrow_radius, found, Among::NotFluid);
+        for (const auto& [j, d2] : found)
+          if (kind[j] == Kind::Wall) blk.index.push_back(j);
+      }
+      found.clear();
+      search.neighbours(i, wide_row ? query_radius : narrow_radius, found, Among::Fluid);
       for (const auto& [j, d2] : found) {
         const bool near = d2 < narrow2;
-        if (kind[j] == Kind::Wall) {
-          if (fluid_row && near) blk.index.push_back(j);
-        } else if (kind[j] == Kind::Fluid && (near || wide_row)) {
-          group[near ? (j > i ? 1 : 0) : (j > i ? 2 : 3)].push_back(j);
-        }
+        group[near ? (j > i ? 1 : 0) : (j > i ? 2 : 3)].push_back(j);
       }
       const auto append = [&](const std::vector<std::uint32_t>& g) { blk.index.insert(blk.index.end(), g.begin(), g.end()); };
       row.fluid_begin = blk.index.size();

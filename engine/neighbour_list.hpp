@@ -73,7 +73,7 @@ struct NeighbourListWorkspace {
   tbb::enumerable_thread_specific<std::array<std::vector<std::uint32_t>, 4>> groups;
 };
 
-// Builds `out` from `search` (already built over `x`): narrow_radius serves the pressure kernel,
+// Builds `out` from `search` (already built over `x` and `kind`): narrow_radius serves the pressure kernel,
 // wide_radius (≥ narrow_radius, or 0 for none) the cohesion kernel.
 template <int D>
 void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<D>> x,

@@ -42,7 +42,7 @@ bool NeighbourRebuild<D>::update(Particles<D>& p, NeighbourList& list, bool forc
   spatial_order<D>(grid, p.position, p.id, keys_, order_);
   p.permute(order_, spare_);
 
-  search_->build(p.position, radius);
+  search_->build(p.position, radius, p.kind);
   build_neighbour_list<D>(*search_, p.position, p.kind, narrow, wide, list, workspace_);
   built_at_ = p.position;
   ++rebuilds_;

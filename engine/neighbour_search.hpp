@@ -2,12 +2,19 @@
 // The neighbour-search interface. Two implementations: a cell list over the (sorted) particles,
 // the fast path, and nanoflann's KD-tree, the reference it is tested against. Either one feeds
 // the neighbour list builder; both are called once per particle at a rebuild, never per pair.
+//
+// A query may ask for fluid points only or for the others only (`Among`): a wall row needs only
+// its fluid partners, and a fluid row its fluid partners out to the wide radius but its wall
+// partners only within the narrow one, so the builder never scans wall points it would discard
+// (in a drop impact the wall holds most of the particles).
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
+#include "particles.hpp"
 #include "vec.hpp"
 
 namespace sph::engine {
@@ -17,15 +24,32 @@ struct Neighbour {
   double distance2;  // |x_i − x_j|², as the search computed it
 };
 
+enum class Among { All, Fluid, NotFluid };  // which points a query returns, by their kind
+
 template <int D>
 class NeighbourSearch {
  public:
   virtual ~NeighbourSearch() = default;
-  // Indexes the points; later queries use radii up to `max_radius`.
-  virtual void build(std::span<const Vec<D>> points, double max_radius) = 0;
-  // Appends to `out` every j != i with |x_i - x_j| < radius (strictly), with its squared distance,
-  // in an order fixed by the points alone. Coincident points are neighbours (distance 0 < radius).
-  virtual void neighbours(std::size_t i, double radius, std::vector<Neighbour>& out) const = 0;
+  // Indexes the points and, if given, their kinds (a query among one kind needs them); later
+  // queries use radii up to `max_radius`.
+  void build(std::span<const Vec<D>> points, double max_radius, std::span<const Kind> kind = {}) {
+    kinds_known_ = !kind.empty();
+    do_build(points, max_radius, kind);
+  }
+  // Appends to `out` every j != i among `among` with |x_i - x_j| < radius (strictly), with its
+  // squared distance, in an order fixed by the points alone: the points a query among the fluid
+  // and one among the others return are those of a query among all, each in the same order.
+  // Coincident points are neighbours (distance 0 < radius).
+  void neighbours(std::size_t i, double radius, std::vector<Neighbour>& out, Among among = Among::All) const {
+    if (among != Among::All && !kinds_known_)
+      throw std::logic_error("a neighbour query among one kind of point on a search built without kinds");
+    do_neighbours(i, radius, among, out);
+  }
+
+ private:
+  bool kinds_known_ = false;
+  virtual void do_build(std::span<const Vec<D>> points, double max_radius, std::span<const Kind> kind) = 0;
+  virtual void do_neighbours(std::size_t i, double radius, Among among, std::vector<Neighbour>& out) const = 0;
 };
 
 enum class SearchKind { CellList, KdTree };

@@ -231,39 +231,26 @@ void Simulation<D>::build_graph() {
           .writes = {"density", "pressure", "pressure_over_density2"}});
     }
 
-    if (model_.density_diffusion > 0.0) {
-      const bool renormalised = model_.diffusion_form == DiffusionForm::Antuono;
-      const DensityDiffusion delta{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity,
-                                   model_.eta2()};
-      std::vector<std::string> reads{"list", "kind", "position", "mass", "density"};
-      if (renormalised) {
-        graph_.add("density_gradient", [=, this] {
-          for_blocks(n, [&](IndexRange r) {
-            density_gradient<D>(r, list_, W, particles_.kind, particles_.position, particles_.mass, particles_.density,
-                                derivatives_.density_gradient);
-          });
-          check_finite("density_gradient", "density gradient", doubles(derivatives_.density_gradient), D);
-        }, {.reads = reads, .writes = {"density_gradient"}});
-        reads.push_back("density_gradient");
-      }
-      graph_.add("density_diffusion", [=, this] {
+    // δ-SPH: the renormalised density gradient (Antuono's form) here; the diffusion rate itself is
+    // summed in the fluid-force stage's loop over the same pairs (stages/density_diffusion.hpp).
+    const bool diffusion_on = model_.density_diffusion > 0.0;
+    const bool renormalised = diffusion_on && model_.diffusion_form == DiffusionForm::Antuono;
+    if (renormalised) {
+      graph_.add("density_gradient", [=, this] {
         for_blocks(n, [&](IndexRange r) {
-          density_diffusion<D>(r, list_, W, delta, particles_.kind, particles_.position, particles_.mass,
-                               particles_.density,
-                               renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient)
-                                            : std::span<const Vec<D>>(),
-                               derivatives_.diffusion_rate);
+          density_gradient<D>(r, list_, W, particles_.kind, particles_.position, particles_.mass, particles_.density,
+                              derivatives_.density_gradient);
         });
-        check_finite("density_diffusion", "density rate", derivatives_.diffusion_rate, 1);
-      }, {.reads = reads, .writes = {"diffusion_rate"}});
-      if (!kdk) {  // Verlet integrates the rate: add the diffusion to it
-        graph_.add("add_density_diffusion", [=, this] {
-          for_blocks(n, [&](IndexRange r) {
-            apply_density_diffusion(r, 1.0, particles_.kind, derivatives_.diffusion_rate, derivatives_.density_rate);
-          });
-        }, {.reads = {"kind", "diffusion_rate", "density_rate"}, .writes = {"density_rate"}});
-      }
+        check_finite("density_gradient", "density gradient", doubles(derivatives_.density_gradient), D);
+      }, {.reads = {"list", "kind", "position", "mass", "density"}, .writes = {"density_gradient"}});
     }
+    auto diffusion = [=, this] {
+      if (!diffusion_on) return DiffusionPart<D>{};
+      return DiffusionPart<D>{{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity, model_.eta2()},
+                              renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient)
+                                           : std::span<const Vec<D>>(),
+                              derivatives_.diffusion_rate};
+    };
 
     if (model_.needs_tension_density()) {
       graph_.add("tension_density", [=, this] {
@@ -278,16 +265,25 @@ void Simulation<D>::build_graph() {
     const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
     const TensileControl control{model_.tait_tension == TaitTension::Difference};
     graph_.add("fluid_forces", [=, this] {
+      const DiffusionPart<D> diffusion_part = diffusion();
       for_blocks(n, [&](IndexRange r) {
         fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, particles_.position,
                         particles_.velocity, particles_.mass, particles_.density, particles_.pressure,
-                        derivatives_.pressure_over_density2, derivatives_.tension_over_density2,
+                        derivatives_.pressure_over_density2, derivatives_.tension_over_density2, diffusion_part,
                         derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
+      if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
     }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure", "pressure_over_density2",
-                  "tension_over_density2"},
-        .writes = {"fluid_acceleration", "nearest_fluid_partner"}});
+                  "tension_over_density2", "density_gradient"},
+        .writes = {"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"}});
+    if (diffusion_on && !kdk) {  // Verlet integrates the rate: add the diffusion to it
+      graph_.add("add_density_diffusion", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          apply_density_diffusion(r, 1.0, particles_.kind, derivatives_.diffusion_rate, derivatives_.density_rate);
+        });
+      }, {.reads = {"kind", "diffusion_rate", "density_rate"}, .writes = {"density_rate"}});
+    }
     std::vector<std::span<const Vec<D>>> contributions{derivatives_.fluid_acceleration};
     Fields contribution_fields{"fluid_acceleration"};
 

@@ -147,7 +147,7 @@ SearchTiming time_search(NeighbourSearch<D>& search, const Particles<D>& p, int 
   std::vector<double> index_samples, query_samples;
   NeighbourList list;
   for (int r = 0; r < reps; ++r) {
-    index_samples.push_back(elapsed_ms([&] { search.build(p.position, wide_radius); }));
+    index_samples.push_back(elapsed_ms([&] { search.build(p.position, wide_radius, p.kind); }));
     query_samples.push_back(elapsed_ms([&] {
       build_neighbour_list<D>(search, p.position, p.kind, narrow_radius, wide_radius, list);
     }));

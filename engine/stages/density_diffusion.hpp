@@ -1,5 +1,5 @@
 #pragma once
-// Stage: δ-SPH density diffusion between fluid particles (Molteni & Colagrossi 2009),
+// δ-SPH density diffusion between fluid particles (Molteni & Colagrossi 2009),
 //   D_i = 2 δ h c0 Σ_j (m_j/ρ_j) ψ_ij (x_ji · ∇_i W_ij) / (r² + η²)   (x_ji · ∇_i W_ij = −F r² ≥ 0),
 // with the smooth part of the density difference ρ_j − ρ_i taken out of ψ_ij, in one of two forms:
 //  - Antuono et al. (2010): ψ_ij = ρ_j − ρ_i − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji, with the renormalised
@@ -11,13 +11,18 @@
 //    diffuses the cohesion's density gradient away, which raises a drop's surface pressure and
 //    lowers its effective σ by 7% (docs/fast-impacts.md).
 // The diffusion erodes the density memory a particle carries (the kernel-mass deficit it keeps
-// after leaving the bulk) and acoustic noise; the wall takes no part. An empty `density_gradient`
-// selects Fourtakas's form. `apply_density_diffusion` adds factor × D_i to a fluid particle's
+// after leaving the bulk) and acoustic noise; the wall takes no part.
+//
+// D_i is summed over the fluid pairs of the momentum equation, in the fluid-force stage's loop
+// (stages/fluid_forces.hpp), as DualSPHysics sums it in its force interaction: the two share the
+// gathered x_j, m_j, ρ_j and the kernel gradient, so the diffusion costs no pass of its own. This
+// header holds its pair term. `apply_density_diffusion` adds factor × D_i to a fluid particle's
 // target (the density, with factor Δt, after a kick-drift-kick step's last density reader; the
 // density rate, with factor 1, under Verlet).
 #include <span>
+#include <tuple>
 
-#include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
 
 namespace sph::engine {
 
@@ -27,14 +32,55 @@ struct DensityDiffusion {
   double rho0;     // kg/m³
   double gravity;  // m/s², along −e_{D−1}
   double eta2;     // m²
+  double scale() const { return 2.0 * delta * h * c0; }  // m²/s
+  double hydrostatic() const { return rho0 * gravity / (c0 * c0); }  // kg/m⁴
 };
 
-template <int D, class Kernel>
-void density_diffusion(IndexRange range, const NeighbourList& list, const Kernel& W,
-                       const DensityDiffusion& diffusion, std::span<const Kind> kind,
-                       std::span<const Vec<D>> position, std::span<const double> mass,
-                       std::span<const double> density, std::span<const Vec<D>> density_gradient,
-                       std::span<double> diffusion_rate);
+// Where the fluid-force stage writes D_i: nowhere (δ-SPH off) when `rate` is empty; ψ_ij in
+// Fourtakas's form when `gradient` is empty, in Antuono's with the renormalised gradients otherwise.
+template <int D>
+struct DiffusionPart {
+  DensityDiffusion model{};
+  std::span<const Vec<D>> gradient;
+  std::span<double> rate;
+};
+
+enum class DiffusionTerm { Off, Fourtakas, Antuono };  // which ψ_ij the stage sums, if any
+
+// Calls f(std::integral_constant<DiffusionTerm, …>) with the form `part` asks for.
+template <int D, class F>
+decltype(auto) with_diffusion_form(const DiffusionPart<D>& part, F&& f) {
+  using C = DiffusionTerm;
+  if (part.rate.empty()) return f(std::integral_constant<C, C::Off>{});
+  if (part.gradient.empty()) return f(std::integral_constant<C, C::Fourtakas>{});
+  return f(std::integral_constant<C, C::Antuono>{});
+}
+
+// One batch's term of D_i / (2 δ h c0), −V_j ψ_ij F r²/(r² + η²), as a one-part tuple to append
+// to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r.
+template <DiffusionTerm Form, int D>
+inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, const Batch& mass_j,
+                           const Batch& density_j, double density_i) {
+  if constexpr (Form == DiffusionTerm::Off) {
+    return std::tuple<>{};
+  } else {
+    Batch psi = density_j - density_i;
+    if constexpr (Form == DiffusionTerm::Antuono) {  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji, with x_ji = −x_ij
+      BatchVec<D> gradient_sum = p.gather(part.gradient);
+      gradient_sum += BatchVec<D>(part.gradient[p.i]);
+      psi += 0.5 * gradient_sum.dot(p.xij);
+    } else {
+      psi -= part.model.hydrostatic() * p.xij[D - 1];
+    }
+    return std::tuple{-(mass_j / density_j * psi * F * p.r2 / (p.r2 + part.model.eta2))};
+  }
+}
+
+// Stores D_i from the sum of diffusion_term, the last part of the stage's sums.
+template <DiffusionTerm Form, int D, class Sums>
+inline void store_diffusion(const DiffusionPart<D>& part, std::size_t i, const Sums& sums) {
+  if constexpr (Form != DiffusionTerm::Off) part.rate[i] = part.model.scale() * std::get<std::tuple_size_v<Sums> - 1>(sums);
+}
 
 void apply_density_diffusion(IndexRange range, double factor, std::span<const Kind> kind,
                              std::span<const double> diffusion_rate, std::span<double> target);

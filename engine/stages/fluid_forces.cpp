@@ -14,7 +14,8 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
-                  std::span<Vec<D>> acceleration, std::span<double> nearest_fluid_partner) {
+                  const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
+                  std::span<double> nearest_fluid_partner) {
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
   const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
   // Everything but the pressure: viscosity, and the artificial stress where it is on.
@@ -37,38 +38,47 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
   const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
     return pressure_term(mass_j, pressure_over_density2[p.i], p.gather(pressure_over_density2), F) * p.xij;
   };
-  if (!control.enabled) {
+  // The two pressure forms below, each with δ-SPH's term (or none) appended to its contributions.
+  with_diffusion_form(diffusion, [&](auto form) {
+    constexpr DiffusionTerm Form = decltype(form)::value;
+    if (!control.enabled) {
+      gather_pairs<D>(
+          range, list, Segment::FluidNear, W.support(), position, fluid,
+          [&](const Pairs<D>& p) {
+            const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+            BatchVec<D> a = sum_form(p, F, mass_j);
+            a += other_terms(p, F, mass_j, density_j);
+            return std::tuple_cat(std::tuple{a, Smallest{p.r}},
+                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density[p.i]));
+          },
+          [&](std::size_t i, const auto& sums) {
+            acceleration[i] = std::get<0>(sums);
+            nearest_fluid_partner[i] = std::get<1>(sums);
+            store_diffusion<Form>(diffusion, i, sums);
+          });
+      return;
+    }
+    // Both pressure forms and C_i, the form chosen per particle once its sums are known.
     gather_pairs<D>(
         range, list, Segment::FluidNear, W.support(), position, fluid,
         [&](const Pairs<D>& p) {
+          const std::size_t i = p.i;
           const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
-          BatchVec<D> a = sum_form(p, F, mass_j);
-          a += other_terms(p, F, mass_j, density_j);
-          return std::tuple{a, Smallest{p.r}};
+          const BatchVec<D> difference =
+              (-mass_j * (p.gather(pressure) - pressure[i]) / (density[i] * density_j) * F) * p.xij;
+          return std::tuple_cat(std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
+                                           mass_j / density_j * W.W(p.r), Smallest{p.r}},
+                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density[i]));
         },
-        [&](std::size_t i, const std::tuple<Vec<D>, double>& sums) {
-          std::tie(acceleration[i], nearest_fluid_partner[i]) = sums;
+        [&](std::size_t i, const auto& sums) {
+          const auto& [others, sum, difference] = std::tie(std::get<0>(sums), std::get<1>(sums), std::get<2>(sums));
+          nearest_fluid_partner[i] = std::get<4>(sums);
+          const double concentration = std::get<3>(sums) + mass[i] / density[i] * W.W(0.0);  // C_i
+          const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
+          acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
+          store_diffusion<Form>(diffusion, i, sums);
         });
-    return;
-  }
-  // Both pressure forms and C_i, the form chosen per particle once its sums are known.
-  gather_pairs<D>(
-      range, list, Segment::FluidNear, W.support(), position, fluid,
-      [&](const Pairs<D>& p) {
-        const std::size_t i = p.i;
-        const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
-        const BatchVec<D> difference =
-            (-mass_j * (p.gather(pressure) - pressure[i]) / (density[i] * density_j) * F) * p.xij;
-        return std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
-                          mass_j / density_j * W.W(p.r), Smallest{p.r}};
-      },
-      [&](std::size_t i, const std::tuple<Vec<D>, Vec<D>, Vec<D>, double, double>& sums) {
-        const auto& [others, sum, difference, neighbour_concentration, nearest] = sums;
-        nearest_fluid_partner[i] = nearest;
-        const double concentration = neighbour_concentration + mass[i] / density[i] * W.W(0.0);
-        const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
-        acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
-      });
+  });
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
@@ -78,7 +88,8 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                    std::span<const Vec<D>>, std::span<const Vec<D>>,            \
                                    std::span<const double>, std::span<const double>,            \
                                    std::span<const double>, std::span<const double>,            \
-                                   std::span<const double>, std::span<Vec<D>>, std::span<double>);
+                                   std::span<const double>, const DiffusionPart<D>&,             \
+                                   std::span<Vec<D>>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

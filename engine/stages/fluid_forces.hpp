@@ -3,9 +3,12 @@
 // where α > 0, Monaghan's artificial viscosity instead, on the pressure kernel, and optionally
 // Monaghan's artificial stress. Writes the acceleration of fluid particles (wall particles get
 // zero) and, from the same pairs, each fluid particle's nearest fluid partner within the kernel's
-// support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp).
+// support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp), and,
+// where δ-SPH is on, each fluid particle's density diffusion rate D_i over the same pairs
+// (stages/density_diffusion.hpp).
 #include <span>
 
+#include "density_diffusion.hpp"
 #include "engine/neighbour_list.hpp"
 
 namespace sph::engine {
@@ -41,6 +44,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
                   std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
                   std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
-                  std::span<Vec<D>> acceleration, std::span<double> nearest_fluid_partner);
+                  const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
+                  std::span<double> nearest_fluid_partner);
 
 }  // namespace sph::engine

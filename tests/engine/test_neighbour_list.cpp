@@ -25,11 +25,11 @@ TEST_CASE_TEMPLATE("neighbour list segments hold exactly the pairs each stage ne
   }
   const double narrow = 0.06, wide = 0.11;
   CellListSearch<D> cells;
-  cells.build(x, wide);
+  cells.build(x, wide, kind);
   NeighbourList list;
   build_neighbour_list<D>(cells, x, kind, narrow, wide, list);
   KdTreeSearch<D> tree;
-  tree.build(x, wide);
+  tree.build(x, wide, kind);
   NeighbourList list_tree;
   build_neighbour_list<D>(tree, x, kind, narrow, wide, list_tree);
 
@@ -69,7 +69,7 @@ TEST_CASE("neighbour list without a wide radius has no wide-only entries") {
   std::vector<Vec<2>> x{{0, 0}, {0.05, 0}, {0.09, 0}};
   std::vector<Kind> kind(3, Kind::Fluid);
   CellListSearch<2> cells;
-  cells.build(x, 0.06);
+  cells.build(x, 0.06, kind);
   NeighbourList list;
   build_neighbour_list<2>(cells, x, kind, 0.06, 0.0, list);
   CHECK(list.of(0, Segment::FluidNear).size() == 1);

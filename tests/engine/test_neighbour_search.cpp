@@ -3,7 +3,9 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <random>
+#include <stdexcept>
 
 #include "engine/cell_list.hpp"
 #include "engine/kdtree_search.hpp"
@@ -116,4 +118,42 @@ TEST_CASE_TEMPLATE("neighbour searches: coincident, empty and one-point clouds",
   const auto found = all_neighbours<D>(cells, coincident, 0.1);
   CHECK(found[0] == std::vector<std::uint32_t>{1, 2, 3, 4});
   CHECK(found[5].empty());
+}
+
+// The list builder asks for wall partners and fluid partners in two queries and relies on each
+// returning its kind's points in the order a query among all returns them (so the list, and every
+// sum over it, is that of one query among all): engine/neighbour_search.hpp.
+TEST_CASE_TEMPLATE("neighbour searches: a query among one kind is the all-points query filtered", V, Vec<2>,
+                   Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  const auto x = random_cloud<D>(1500, 1.0, 5);
+  std::vector<Kind> kind(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    kind[i] = x[i][D - 1] < 0.3 ? Kind::Wall : (i % 53 == 0 ? Kind::Removed : Kind::Fluid);
+  CellListSearch<D> cells;
+  KdTreeSearch<D> tree;
+  const double radius = D == 2 ? 0.09 : 0.15;
+  std::size_t checked = 0, mismatches = 0;
+  for (NeighbourSearch<D>* search : std::initializer_list<NeighbourSearch<D>*>{&cells, &tree}) {
+    search->build(x, radius, kind);
+    std::vector<Neighbour> all, fluid, others;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      all.clear(), fluid.clear(), others.clear();
+      search->neighbours(i, radius, all);
+      search->neighbours(i, radius, fluid, Among::Fluid);
+      search->neighbours(i, radius, others, Among::NotFluid);
+      std::vector<std::uint32_t> expect_fluid, expect_others, got_fluid, got_others;
+      for (const auto& [j, d2] : all) (kind[j] == Kind::Fluid ? expect_fluid : expect_others).push_back(j);
+      for (const auto& [j, d2] : fluid) got_fluid.push_back(j);
+      for (const auto& [j, d2] : others) got_others.push_back(j);
+      mismatches += (got_fluid != expect_fluid) + (got_others != expect_others);
+      checked += all.size();
+    }
+  }
+  CHECK(checked > 10 * x.size());  // the cloud is dense enough to test the order
+  CHECK(mismatches == 0);
+  // A query among one kind needs the kinds.
+  cells.build(x, radius);
+  std::vector<Neighbour> found;
+  CHECK_THROWS_AS(cells.neighbours(0, radius, found, Among::Fluid), std::logic_error);
 }

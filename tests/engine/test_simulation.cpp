@@ -99,11 +99,11 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     for (auto e : extra) v.push_back(e);
     return sorted(v);
   };
-  // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first) and
-  // shifts the particles of pairs (the gated shift).
+  // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first, the
+  // diffusion rate inside fluid_forces) and shifts the particles of pairs (the gated shift).
   auto unshifted = [&](std::initializer_list<const char*> extra) {
     auto v = with(kdk_core, extra);
-    for (auto e : {"apply_density_diffusion", "density_diffusion", "density_gradient"}) v.push_back(e);
+    for (auto e : {"apply_density_diffusion", "density_gradient"}) v.push_back(e);
     return sorted(v);
   };
   auto drop = [&](std::initializer_list<const char*> extra) {
@@ -134,7 +134,7 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   // The tension remedies and wall options add their stages only when switched on.
   // δ-SPH's Fourtakas form needs no gradient.
   CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"shifting", "0"}}) ==
-        with(kdk_core, {"apply_density_diffusion", "cohesion", "density_diffusion", "gravity", "wall_forces"}));
+        with(kdk_core, {"apply_density_diffusion", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
         drop({"cohesion", "gravity", "wall_forces", "wall_pressure"}));
@@ -148,7 +148,7 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   // Verlet integrates the diffusion as part of the density rate; the shift closes its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
         sorted({"accelerations", "add_density_diffusion", "apply_shift", "cohesion", "continuity",
-                "density_diffusion", "density_gradient", "equation_of_state", "fluid_forces", "neighbours",
+                "density_gradient", "equation_of_state", "fluid_forces", "neighbours",
                 "particle_shift", "time_step", "verlet_update"}));
 }
 

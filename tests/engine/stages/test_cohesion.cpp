@@ -22,7 +22,7 @@ namespace {
 template <int D>
 engine::NeighbourList list_of(const std::vector<Vec<D>>& x, const std::vector<Kind>& kind, double narrow, double wide) {
   engine::CellListSearch<D> cells;
-  cells.build(x, wide);
+  cells.build(x, wide, kind);
   engine::NeighbourList list;
   engine::build_neighbour_list<D>(cells, x, kind, narrow, wide, list);
   return list;

@@ -1,4 +1,4 @@
-// δ-SPH's Antuono form (engine/stages/density_gradient, density_diffusion): the renormalised
+// δ-SPH's Antuono form (engine/stages/density_gradient, density_diffusion in fluid_forces): the renormalised
 // gradient is exact for a linear density, also where a free surface cuts the kernel, and the
 // diffusion then leaves a linear density alone, which the Fourtakas form without gravity does not.
 #include <doctest/doctest.h>
@@ -8,6 +8,7 @@
 #include "engine/stages/density_diffusion.hpp"
 #include "engine/stages/density_gradient.hpp"
 #include "kernels/quintic_mod.hpp"
+#include "support/diffusion_rate.hpp"
 
 using namespace sph;
 using engine::Kind;
@@ -80,11 +81,9 @@ TEST_CASE("density diffusion, Antuono form: a linear density is left alone, also
   std::vector<Vec<2>> gradient(n);
   engine::density_gradient<2>({0, n}, patch.list, W, patch.kind, patch.x, patch.mass, patch.density, gradient);
   const engine::DensityDiffusion delta{0.1, h, 20.0, 1000.0, 0.0, 0.01 * h * h};
-  std::vector<double> antuono(n), fourtakas(n);
-  engine::density_diffusion<2>({0, n}, patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density,
-                               gradient, antuono);
-  engine::density_diffusion<2>({0, n}, patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density, {},
-                               fourtakas);
+  const auto antuono =
+      test::diffusion_rate<2>(patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density, gradient);
+  const auto fourtakas = test::diffusion_rate<2>(patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density);
   // At the surface the Fourtakas form (no gravity here) sees the one-sided difference of a linear
   // field and diffuses it; the Antuono form takes the linear part out of every pair.
   const std::size_t surface = patch.at(0, 6);

@@ -29,7 +29,7 @@ TEST_CASE("particle shift: with a pair gate only the paired particles move, and 
   const std::vector<Vec<2>> v(n, Vec<2>(1.0, 0.0));
   const std::vector<double> mass(n, m), density(n, rho);
   engine::CellListSearch<2> cells;
-  cells.build(x, W.support());
+  cells.build(x, W.support(), kind);
   engine::NeighbourList list;
   engine::build_neighbour_list<2>(cells, x, kind, W.support(), 0.0, list);
 

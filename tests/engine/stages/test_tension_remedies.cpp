@@ -1,5 +1,5 @@
 // The model options that keep the Tait tension from pairing particles (engine/stages/
-// equation_of_state, fluid_forces, cohesion, density_diffusion), each on two particles against a
+// equation_of_state, fluid_forces with density_diffusion's term, cohesion), each on two particles against a
 // hand computation.
 #include <doctest/doctest.h>
 
@@ -10,6 +10,7 @@
 #include "engine/stages/density_diffusion.hpp"
 #include "engine/stages/equation_of_state.hpp"
 #include "engine/stages/fluid_forces.hpp"
+#include "support/diffusion_rate.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/quintic_mod.hpp"
 
@@ -59,7 +60,7 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   const double eps = 0.2;
   std::vector<Vec<3>> a(2);
   std::vector<double> nearest(2);
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a,
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {eps, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, {}, a,
                           nearest);
   const double r = 0.6 * dx, f = W.W(r) / W.W(dx);
   // The stage also reports each particle's nearest fluid partner: the other one, 0.6 dx away.
@@ -70,7 +71,7 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   CHECK(a[0][0] == doctest::Approx(-expected));
   CHECK(a[1][0] == doctest::Approx(expected));
   // Without ε the same tension field does nothing through the pressure kernel's stress term.
-  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, a,
+  engine::fluid_forces<3>({0, 2}, list, W, viscosity, {0.0, W.W(dx)}, {}, kind, x, v, mass, rho, none, none, tension, {}, a,
                           nearest);
   CHECK(a[0].norm() == 0.0);
 }
@@ -86,7 +87,7 @@ TEST_CASE("tensile instability control: a uniform tension pulls no pair together
     const std::vector<double> p_rho2{p[0] / (rho[0] * rho[0]), p[1] / (rho[1] * rho[1])};
     std::vector<Vec<3>> a(2);
     std::vector<double> nearest(2);
-    engine::fluid_forces<3>({0, 2}, list, W, viscosity, {}, control, kind, x, v, mass, rho, p, p_rho2, none, a,
+    engine::fluid_forces<3>({0, 2}, list, W, viscosity, {}, control, kind, x, v, mass, rho, p, p_rho2, none, {}, a,
                             nearest);
     CHECK(nearest[0] == doctest::Approx(0.6 * dx).epsilon(1e-14));  // the control's pass reports it too
     return a;
@@ -137,8 +138,7 @@ TEST_CASE("density diffusion (Fourtakas form): the denser particle loses what th
   const std::vector<Vec<3>> x{x0, x1};
   const std::vector<double> mass{m, m}, rho{1000.0, 1010.0};
   const engine::DensityDiffusion delta{0.1, h, 10.0, 1000.0, 0.0, 0.01 * h * h};
-  std::vector<double> rate(2);
-  engine::density_diffusion<3>({0, 2}, list, W, delta, kind, x, mass, rho, {}, rate);
+  auto rate = test::diffusion_rate<3>(list, W, delta, kind, x, mass, rho);
   const double r = 0.6 * dx, F = W.dW(r) / r;
   const double expected0 = 2 * 0.1 * h * 10.0 * (m / 1010.0) * 10.0 * (-F) * r * r / (r * r + delta.eta2);
   CHECK(rate[0] == doctest::Approx(expected0));
@@ -153,9 +153,9 @@ TEST_CASE("density diffusion (Fourtakas form): the denser particle loses what th
   const std::vector<double> hydrostatic_rho{1000.0, 1000.0 + excess};
   const engine::DensityDiffusion with_gravity{0.1, h, c0, 1000.0, g, 0.01 * h * h};
   const engine::DensityDiffusion without_gravity{0.1, h, c0, 1000.0, 0.0, 0.01 * h * h};
-  engine::density_diffusion<3>({0, 2}, list, W, without_gravity, kind, stacked, mass, hydrostatic_rho, {}, rate);
+  rate = test::diffusion_rate<3>(list, W, without_gravity, kind, stacked, mass, hydrostatic_rho);
   const double plain = rate[0];
   REQUIRE(plain > 0.0);
-  engine::density_diffusion<3>({0, 2}, list, W, with_gravity, kind, stacked, mass, hydrostatic_rho, {}, rate);
+  rate = test::diffusion_rate<3>(list, W, with_gravity, kind, stacked, mass, hydrostatic_rho);
   CHECK(std::abs(rate[0]) < 1e-9 * plain);  // rounding of ρ0 g Δz / c0² against 1 kg/m³
 }

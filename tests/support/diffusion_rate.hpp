@@ -1,0 +1,27 @@
+#pragma once
+// δ-SPH's density diffusion rate D_i as the fluid-force stage sums it (engine/stages/
+// fluid_forces, density_diffusion), for particles at rest without pressure or viscosity; the
+// stage's other outputs are dropped. An empty `gradient` selects Fourtakas's form.
+#include <vector>
+
+#include "engine/stages/fluid_forces.hpp"
+
+namespace sph::test {
+
+template <int D, class Kernel>
+std::vector<double> diffusion_rate(const engine::NeighbourList& list, const Kernel& W,
+                                   const engine::DensityDiffusion& delta, const std::vector<engine::Kind>& kind,
+                                   const std::vector<engine::Vec<D>>& x, const std::vector<double>& mass,
+                                   const std::vector<double>& density,
+                                   std::span<const engine::Vec<D>> gradient = {}) {
+  const std::size_t n = x.size();
+  const std::vector<engine::Vec<D>> v(n, engine::Vec<D>::Zero());
+  const std::vector<double> zero(n, 0.0);
+  std::vector<engine::Vec<D>> acceleration(n);
+  std::vector<double> nearest(n), rate(n);
+  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, x, v, mass, density, zero, zero,
+                          {}, {delta, gradient, rate}, acceleration, nearest);
+  return rate;
+}
+
+}  // namespace sph::test
