@@ -2,7 +2,8 @@
 // The one neighbour loop every pairwise stage runs on. It gathers into particle i only (no
 // atomics, no write to j; exchange_pairs below builds the once-per-pair form on it), so the
 // result does not depend on how the range was split between threads. It takes i's neighbour-list
-// segment in batches of 8 (kernels/simd.hpp): x_j gathered, r² and the support test lane by lane,
+// segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with m_j from PositionMass
+// records, one load a lane), r² and the support test lane by lane,
 // |x_ij| and 1/|x_ij| from one Newton reciprocal square root (no sqrt, no division), and the term
 // evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
 // added in a fixed order at the end, so the sum is the same on every instruction set and thread
@@ -28,6 +29,23 @@
 
 namespace sph::engine {
 
+// A particle's position and mass in one 32-byte record (x_0 … x_{D−1}, m, zero padding in 2D): a
+// loop over these reads each lane's x_j and m_j with one load instead of D + 1 gathers
+// (kernels/simd.hpp, gather_records). For the stages that need no other field of j (the density
+// drift, cohesion); pack_position_mass writes them once the step's positions are final.
+using PositionMass = std::array<double, 4>;
+
+template <int D>
+void pack_position_mass(IndexRange range, std::span<const Vec<D>> position, std::span<const double> mass,
+                        std::span<PositionMass> out) {
+  for (std::size_t i = range.begin; i < range.end; ++i) {
+    PositionMass record{};
+    for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
+    record[D] = mass[i];
+    out[i] = record;
+  }
+}
+
 // One batch of i's neighbours.
 template <int D>
 struct Pairs {
@@ -39,6 +57,7 @@ struct Pairs {
   Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
   BatchMask inside;  // lanes holding a pair within the support
   bool full = false;  // all 8 lanes hold entries of the segment
+  Batch mass_j;       // m_j, in a loop over PositionMass records (zero otherwise)
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
@@ -118,19 +137,21 @@ inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
   return std::apply([](const auto&... part) { return std::tuple{reduce_lanes(part)...}; }, acc);
 }
 
-// flatten: the term and the SIMD library's helpers are inlined into the loop, so a batch stays in
-// registers.
-template <int D, class Active, class Term, class Finish>
-[[gnu::flatten]] inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment,
-                                          double support, std::span<const Vec<D>> x, Active&& active, Term&& term,
-                                          Finish&& finish) {
+// The loop, over positions (gathered coordinate by coordinate) or PositionMass records (one load
+// a lane, m_j with them). flatten: the term and the SIMD library's helpers are inlined into the
+// loop, so a batch stays in registers.
+template <int D, class Positions, class Active, class Term, class Finish>
+[[gnu::flatten]] inline void pair_batches(IndexRange range, const NeighbourList& list, Segment segment, double support,
+                                          Positions x, Active&& active, Term&& term, Finish&& finish) {
+  constexpr bool records = std::is_same_v<Positions, std::span<const PositionMass>>;
   using Contribution = std::invoke_result_t<Term&, const Pairs<D>&>;
   const double support2 = support * support, floor2 = 1e-18 * support2;
   const Batch lane([](auto l) { return static_cast<double>(l); });
   for (std::size_t i = range.begin; i < range.end; ++i) {
     Contribution acc{};
     if (active(i)) {
-      const BatchVec<D> xi(x[i]);
+      BatchVec<D> xi;
+      for (int d = 0; d < D; ++d) xi[d] = Batch(x[i][static_cast<std::size_t>(d)]);
       const auto neighbours = list.of(i, segment);
       const std::size_t first = static_cast<std::size_t>(neighbours.data() - list.index.data());
       for (std::size_t k = 0; k < neighbours.size(); k += batch_lanes) {
@@ -143,7 +164,13 @@ template <int D, class Active, class Term, class Finish>
           std::copy_n(neighbours.data() + k, batch_lanes, p.j.data());
         else
           for (std::size_t l = 0; l < batch_lanes; ++l) p.j[l] = neighbours[k + std::min(l, count - 1)];
-        p.xij = xi - p.gather(x);
+        if constexpr (records) {
+          const auto fields = kernels::gather_records(x.data(), p.j.data());
+          for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
+          p.mass_j = fields[D];
+        } else {
+          p.xij = xi - p.gather(x);
+        }
         p.r2 = p.xij.squaredNorm();
         p.inside = lane < static_cast<double>(count) && p.r2 < support2;
         if (stdx::none_of(p.inside)) continue;
@@ -157,6 +184,17 @@ template <int D, class Active, class Term, class Finish>
   }
 }
 
+template <int D, class Active, class Term, class Finish>
+inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
+                         std::span<const Vec<D>> x, Active&& active, Term&& term, Finish&& finish) {
+  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+}
+template <int D, class Active, class Term, class Finish>
+inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
+                         std::span<const PositionMass> x, Active&& active, Term&& term, Finish&& finish) {
+  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+}
+
 // The same loop once per pair, for a term whose two halves are known together (an
 // attraction: f_ji follows from f_ij). Over i's partners j > i only (`upper`, the half segment
 // of neighbour_list.hpp) the term returns {to i, to j}; i's part is summed in the batch order of
@@ -165,7 +203,7 @@ template <int D, class Active, class Term, class Finish>
 // run. Half the pairs of the full list, for one scattered add per pair.
 template <int D, class Active, class Term>
 [[gnu::flatten]] inline void exchange_pairs(IndexRange range, const NeighbourList& list, Segment upper, double support,
-                                            std::span<const Vec<D>> x, Active&& active, Term&& term,
+                                            std::span<const PositionMass> x, Active&& active, Term&& term,
                                             FixedPointSum<D>& sums) {
   auto& part = sums.local();
   gather_pairs<D>(

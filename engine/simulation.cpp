@@ -180,6 +180,19 @@ void Simulation<D>::build_graph() {
     }, {.reads = {"position", "rebuild_request"},
         .writes = particle_fields + Fields{"list", "pair_kernel", "rebuild_request"}});
 
+    // x and m packed, one 32-byte record a particle, for the density drift and the once-per-pair
+    // cohesion, whose batches then load each lane's x_j and m_j at once (engine/pair_loop.hpp).
+    const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
+    const bool cohesion_once = model_.cohesion && model_.cohesion_form != CohesionForm::General && !routed_tension;
+    if (kdk || cohesion_once) {
+      position_mass_.resize(n);
+      graph_.add("position_mass", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
+        });
+      }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
+    }
+
     // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
     if (kdk) {
       const double list_radius = model_.narrow_support() + model_.skin;
@@ -188,12 +201,11 @@ void Simulation<D>::build_graph() {
         pair_kernel_.resize(list_.entries());
         for_blocks(n, [&](IndexRange r) {
           continuity_along_drift<D>(r, list_, W, list_radius, dt, wall_floor, pair_kernel_valid_, particles_.kind,
-                                    particles_.position, particles_.velocity, particles_.mass, pair_kernel_,
-                                    particles_.density);
+                                    position_mass_, particles_.velocity, pair_kernel_, particles_.density);
         });
         pair_kernel_valid_ = true;
         check_finite("density_update", "density", particles_.density, 1);
-      }, {.reads = {"step", "list", "kind", "position", "velocity", "mass"}, .writes = {"density", "pair_kernel"}});
+      }, {.reads = {"step", "list", "kind", "position_mass", "velocity"}, .writes = {"density", "pair_kernel"}});
     } else {
       graph_.add("continuity", [=, this] {
         for_blocks(n, [&](IndexRange r) {
@@ -208,7 +220,6 @@ void Simulation<D>::build_graph() {
     // tension field the tension kernel or the artificial stress reads.
     const bool split_tension =
         model_.tait_tension == TaitTension::Clipped || model_.tait_tension == TaitTension::TensionKernel;
-    const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
     const bool tension_field = routed_tension || model_.artificial_stress > 0.0;
     auto tension_over_density2 = [this, tension_field] {
       return tension_field ? std::span<double>(derivatives_.tension_over_density2) : std::span<double>();
@@ -344,12 +355,11 @@ void Simulation<D>::build_graph() {
         graph_.add("cohesion", [=, this] {
           cohesion_sums_.reset(n, cohesion_sum_bound<D>(list_, W_tension, k, particles_.kind, particles_.mass));
           for_blocks(n, [&](IndexRange r) {
-            cohesion_once_per_pair<D>(r, list_, W_tension, k, particles_.kind, particles_.position, particles_.mass,
-                                      cohesion_sums_);
+            cohesion_once_per_pair<D>(r, list_, W_tension, k, particles_.kind, position_mass_, cohesion_sums_);
           });
           for_blocks(n, [&](IndexRange r) { cohesion_sums_.collect(r, derivatives_.cohesion_acceleration); });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, {.reads = reads, .writes = {"cohesion_acceleration"}});
+        }, {.reads = Fields{"list", "kind", "mass", "position_mass"}, .writes = {"cohesion_acceleration"}});
       }
       contributions.push_back(derivatives_.cohesion_acceleration);
       contribution_fields.push_back("cohesion_acceleration");
@@ -459,6 +469,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"density", {bytes(p.density)}},
           {"density_previous", {bytes(p.density_previous)}},
           {"pressure", {bytes(p.pressure)}},
+          {"position_mass", {bytes(position_mass_)}},
           {"tension_density", {bytes(p.tension_density)}},
           {"density_rate", {bytes(d.density_rate)}},
           {"drag_rate", {bytes(d.drag_rate)}},

@@ -13,6 +13,7 @@
 #include "io/binary_stream.hpp"
 #include "model.hpp"
 #include "neighbour_rebuild.hpp"
+#include "pair_loop.hpp"
 #include "particles.hpp"
 #include "stages/time_step.hpp"
 #include "task_graph.hpp"
@@ -95,6 +96,7 @@ class Simulation {
   NeighbourRebuild<D> rebuild_;
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
   FixedPointSum<D> cohesion_sums_;   // the cohesion stage's once-per-pair sums
+  std::vector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;

@@ -80,6 +80,30 @@ inline Batch gather(const double* base, const std::uint32_t* index, int stride) 
 #endif
 }
 
+// Records of 4 doubles, one per particle: fields f of records[index[l]] for the 8 lanes, as 4
+// batches. With AVX-512 each lane's record is one 32-byte load and the 8 loads are transposed in
+// registers (8 loads and 12 shuffles, against 4 hardware gathers of 8 loads each); otherwise lane
+// by lane. Either way each batch holds exactly the stored doubles.
+inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records, const std::uint32_t* index) {
+#if defined(__AVX512F__)
+  const auto pair_of = [&](int a, int b) {  // records index[a] and index[b] in the low and high halves
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(records[index[a]].data())),
+                              _mm256_loadu_pd(records[index[b]].data()), 1);
+  };
+  const __m512d r0 = pair_of(0, 4), r1 = pair_of(1, 5), r2 = pair_of(2, 6), r3 = pair_of(3, 7);
+  // t0 = (f0 of 0, 1; f2 of 0, 1 | the same of 4, 5), t1 the same for f1 and f3; t2, t3 for 2, 3 and 6, 7.
+  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
+  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+  const __m512i low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  return {Batch(_mm512_permutex2var_pd(t0, low, t2)), Batch(_mm512_permutex2var_pd(t1, low, t3)),
+          Batch(_mm512_permutex2var_pd(t0, high, t2)), Batch(_mm512_permutex2var_pd(t1, high, t3))};
+#else
+  std::array<Batch, 4> fields;
+  for (std::size_t f = 0; f < 4; ++f) fields[f] = Batch([&](auto l) { return records[index[l]][f]; });
+  return fields;
+#endif
+}
+
 // The instruction set the compiler was allowed to use for this build.
 constexpr const char* simd_instruction_set() {
 #if defined(__AVX512F__)

@@ -41,14 +41,14 @@ void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicS
 
 template <int D>
 void cohesion_once_per_pair(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
-                            double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
-                            std::span<const double> mass, FixedPointSum<D>& sums) {
+                            double k, std::span<const Kind> kind, std::span<const PositionMass> position_mass,
+                            FixedPointSum<D>& sums) {
   exchange_pairs<D>(
-      range, list, Segment::FluidWideUpper, W_tension.support(), position,
+      range, list, Segment::FluidWideUpper, W_tension.support(), position_mass,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
         const Batch F = gradient_factor(W_tension, p);
-        return std::pair{cohesion_term(p.gather(mass), k, F) * p.xij, cohesion_term(Batch(-mass[p.i]), k, F) * p.xij};
+        return std::pair{cohesion_term(p.mass_j, k, F) * p.xij, cohesion_term(Batch(-position_mass[p.i][D]), k, F) * p.xij};
       },
       sums);
 }
@@ -89,8 +89,8 @@ void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
       std::span<const Kind>, std::span<const Vec<D>>, std::span<const double>,                   \
       std::span<const double>, std::span<const double>, std::span<Vec<D>>);                     \
   template void cohesion_once_per_pair<D>(IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, \
-                                          double, std::span<const Kind>, std::span<const Vec<D>>,  \
-                                          std::span<const double>, FixedPointSum<D>&);              \
+                                          double, std::span<const Kind>, std::span<const PositionMass>, \
+                                          FixedPointSum<D>&);                                      \
   template double cohesion_sum_bound<D>(const NeighbourList&, const kernels::CubicSpline<D>&, double, \
                                         std::span<const Kind>, std::span<const double>);
 SPH_INSTANTIATE(2)

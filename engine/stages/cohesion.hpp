@@ -13,6 +13,7 @@
 
 #include "engine/fixed_point_sum.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
 #include "kernels/cubic_spline.hpp"
 
 namespace sph::engine {
@@ -26,10 +27,11 @@ void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicS
 // The cancelled form once per pair: each pair j > i of the half list adds 2k m_j ∇_i W̃_ij to i and
 // 2k m_i ∇_j W̃_ji = −2k m_i ∇_i W̃_ij to j, into `sums` (fixed point, so the result does not depend
 // on the thread count). Reset `sums` with cohesion_sum_bound first; collect them after every range.
+// Positions and masses come packed (engine/pair_loop.hpp, PositionMass): one load a lane.
 template <int D>
 void cohesion_once_per_pair(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
-                            double k, std::span<const Kind> kind, std::span<const Vec<D>> position,
-                            std::span<const double> mass, FixedPointSum<D>& sums);
+                            double k, std::span<const Kind> kind, std::span<const PositionMass> position_mass,
+                            FixedPointSum<D>& sums);
 // A bound on every term and partial sum of it: 2k max(m) max|dW̃| times twice the longest fluid row.
 template <int D>
 double cohesion_sum_bound(const NeighbourList& list, const kernels::CubicSpline<D>& W_tension, double k,

@@ -22,18 +22,18 @@ void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
 template <int D, class Kernel>
 void continuity_along_drift(IndexRange range, const NeighbourList& list, const Kernel& W,
                             double list_radius, double dt, double wall_density_floor, bool cached,
-                            std::span<const Kind> kind, std::span<const Vec<D>> position,
-                            std::span<const Vec<D>> velocity, std::span<const double> mass,
-                            std::span<double> pair_kernel, std::span<double> density) {
+                            std::span<const Kind> kind, std::span<const PositionMass> position_mass,
+                            std::span<const Vec<D>> velocity, std::span<double> pair_kernel,
+                            std::span<double> density) {
   gather_pairs<D>(
-      range, list, Segment::Near, list_radius, position, every_particle,
+      range, list, Segment::Near, list_radius, position_mass, every_particle,
       [&](const Pairs<D>& p) {
         const Batch before = cached ? p.load(pair_kernel)
                                     : W.W(stdx::sqrt((p.xij - dt * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)))
                                                          .squaredNorm()));
         const Batch after = W.W(p.r);  // 0 for skin entries: W vanishes past its support
         p.store(pair_kernel, after);
-        return p.gather(mass) * (after - before);
+        return p.mass_j * (after - before);
       },
       [&](std::size_t i, double increment) {
         if (kind[i] == Kind::Removed) return;
@@ -48,9 +48,8 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
                                  std::span<const double>, std::span<double>);                \
   template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
                                              double, double, bool, std::span<const Kind>,        \
-                                             std::span<const Vec<D>>, std::span<const Vec<D>>,   \
-                                             std::span<const double>, std::span<double>,         \
-                                             std::span<double>);
+                                             std::span<const PositionMass>, std::span<const Vec<D>>, \
+                                             std::span<double>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

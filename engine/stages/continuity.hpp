@@ -5,6 +5,7 @@
 #include <span>
 
 #include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
 
 namespace sph::engine {
 
@@ -22,12 +23,13 @@ void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
 // The loop runs to the list radius (support + skin): a pair may have left the support.
 // `pair_kernel` holds W(|x_ij|) per list entry from the last call: with `cached` (the list has not
 // been rebuilt since) it supplies W before the drift, so each pair costs one kernel evaluation and
-// the density telescopes exactly; it is refreshed with W after the drift either way.
+// the density telescopes exactly; it is refreshed with W after the drift either way. Positions
+// and masses come packed (engine/pair_loop.hpp, PositionMass): one load a lane.
 template <int D, class Kernel>
 void continuity_along_drift(IndexRange range, const NeighbourList& list, const Kernel& W,
                             double list_radius, double dt, double wall_density_floor, bool cached,
-                            std::span<const Kind> kind, std::span<const Vec<D>> position,
-                            std::span<const Vec<D>> velocity, std::span<const double> mass,
-                            std::span<double> pair_kernel, std::span<double> density);
+                            std::span<const Kind> kind, std::span<const PositionMass> position_mass,
+                            std::span<const Vec<D>> velocity, std::span<double> pair_kernel,
+                            std::span<double> density);
 
 }  // namespace sph::engine

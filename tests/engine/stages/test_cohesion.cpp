@@ -36,8 +36,10 @@ std::vector<Vec<D>> once_per_pair(const engine::NeighbourList& list, const kerne
                                   double* resolution = nullptr) {
   engine::FixedPointSum<D> sums;
   sums.reset(x.size(), engine::cohesion_sum_bound<D>(list, W, k, kind, m));
+  std::vector<engine::PositionMass> packed(x.size());
+  engine::pack_position_mass<D>({0, x.size()}, x, m, packed);
   for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
-    engine::cohesion_once_per_pair<D>({cuts[c], cuts[c + 1]}, list, W, k, kind, x, m, sums);
+    engine::cohesion_once_per_pair<D>({cuts[c], cuts[c + 1]}, list, W, k, kind, packed, sums);
   std::vector<Vec<D>> a(x.size());
   sums.collect({0, x.size()}, a);
   if (resolution) *resolution = sums.resolution();
