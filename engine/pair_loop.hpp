@@ -2,8 +2,8 @@
 // The one neighbour loop every pairwise stage runs on. It gathers into particle i only (no
 // atomics, no write to j; exchange_pairs below builds the once-per-pair form on it), so the
 // result does not depend on how the range was split between threads. It takes i's neighbour-list
-// segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with m_j from PositionMass
-// records, one load a lane), r² and the support test lane by lane,
+// segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with j's other fields from
+// PositionMass or PairState records, one load a lane), r² and the support test lane by lane,
 // |x_ij| and 1/|x_ij| from one Newton reciprocal square root (no sqrt, no division), and the term
 // evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
 // added in a fixed order at the end, so the sum is the same on every instruction set and thread
@@ -46,6 +46,23 @@ void pack_position_mass(IndexRange range, std::span<const Vec<D>> position, std:
   }
 }
 
+// x, m, ρ and p/ρ² in one 64-byte record (x_0 … x_{D−1}, m, ρ, p/ρ², zero padding): j's fields in
+// the loops of the density gradient and the momentum equation, packed once the step's pressures
+// are known; their batches read them with one load a lane.
+using PairState = std::array<double, 8>;
+
+template <int D>
+void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::span<const double> mass,
+                     std::span<const double> density, std::span<const double> pressure_over_density2,
+                     std::span<PairState> out) {
+  for (std::size_t i = range.begin; i < range.end; ++i) {
+    PairState record{};
+    for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
+    record[D] = mass[i], record[D + 1] = density[i], record[D + 2] = pressure_over_density2[i];
+    out[i] = record;
+  }
+}
+
 // One batch of i's neighbours.
 template <int D>
 struct Pairs {
@@ -57,7 +74,8 @@ struct Pairs {
   Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
   BatchMask inside;  // lanes holding a pair within the support
   bool full = false;  // all 8 lanes hold entries of the segment
-  Batch mass_j;       // m_j, in a loop over PositionMass records (zero otherwise)
+  Batch mass_j;       // m_j, in a loop over PositionMass or PairState records (zero otherwise)
+  Batch density_j, pressure_over_density2_j;  // ρ_j and p_j/ρ_j², in a loop over PairState records
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
@@ -137,13 +155,14 @@ inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
   return std::apply([](const auto&... part) { return std::tuple{reduce_lanes(part)...}; }, acc);
 }
 
-// The loop, over positions (gathered coordinate by coordinate) or PositionMass records (one load
-// a lane, m_j with them). flatten: the term and the SIMD library's helpers are inlined into the
+// The loop, over positions (gathered coordinate by coordinate) or PositionMass or PairState
+// records (one load a lane, j's other fields with them). flatten: the term and the SIMD library's helpers are inlined into the
 // loop, so a batch stays in registers.
 template <int D, class Positions, class Active, class Term, class Finish>
 [[gnu::flatten]] inline void pair_batches(IndexRange range, const NeighbourList& list, Segment segment, double support,
                                           Positions x, Active&& active, Term&& term, Finish&& finish) {
-  constexpr bool records = std::is_same_v<Positions, std::span<const PositionMass>>;
+  constexpr bool with_state = std::is_same_v<Positions, std::span<const PairState>>;
+  constexpr bool records = with_state || std::is_same_v<Positions, std::span<const PositionMass>>;
   using Contribution = std::invoke_result_t<Term&, const Pairs<D>&>;
   const double support2 = support * support, floor2 = 1e-18 * support2;
   const Batch lane([](auto l) { return static_cast<double>(l); });
@@ -168,6 +187,7 @@ template <int D, class Positions, class Active, class Term, class Finish>
           const auto fields = kernels::gather_records(x.data(), p.j.data());
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
           p.mass_j = fields[D];
+          if constexpr (with_state) p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2];
         } else {
           p.xij = xi - p.gather(x);
         }
@@ -192,6 +212,11 @@ inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment se
 template <int D, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const PositionMass> x, Active&& active, Term&& term, Finish&& finish) {
+  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+}
+template <int D, class Active, class Term, class Finish>
+inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
+                         std::span<const PairState> x, Active&& active, Term&& term, Finish&& finish) {
   pair_batches<D>(range, list, segment, support, x, active, term, finish);
 }
 

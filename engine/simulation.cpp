@@ -242,6 +242,16 @@ void Simulation<D>::build_graph() {
           .writes = {"density", "pressure", "pressure_over_density2"}});
     }
 
+    // x, m, ρ and p/ρ² packed, one 64-byte record a particle, for the loops of the density
+    // gradient and the fluid forces (engine/pair_loop.hpp).
+    pair_state_.resize(n);
+    graph_.add("pair_state", [=, this] {
+      for_blocks(n, [&](IndexRange r) {
+        pack_pair_state<D>(r, particles_.position, particles_.mass, particles_.density,
+                           derivatives_.pressure_over_density2, pair_state_);
+      });
+    }, {.reads = {"position", "mass", "density", "pressure_over_density2"}, .writes = {"pair_state"}});
+
     // δ-SPH: the renormalised density gradient (Antuono's form) here; the diffusion rate itself is
     // summed in the fluid-force stage's loop over the same pairs (stages/density_diffusion.hpp).
     const bool diffusion_on = model_.density_diffusion > 0.0;
@@ -249,11 +259,10 @@ void Simulation<D>::build_graph() {
     if (renormalised) {
       graph_.add("density_gradient", [=, this] {
         for_blocks(n, [&](IndexRange r) {
-          density_gradient<D>(r, list_, W, particles_.kind, particles_.position, particles_.mass, particles_.density,
-                              derivatives_.density_gradient);
+          density_gradient<D>(r, list_, W, particles_.kind, pair_state_, derivatives_.density_gradient);
         });
         check_finite("density_gradient", "density gradient", doubles(derivatives_.density_gradient), D);
-      }, {.reads = {"list", "kind", "position", "mass", "density"}, .writes = {"density_gradient"}});
+      }, {.reads = {"list", "kind", "pair_state"}, .writes = {"density_gradient"}});
     }
     auto diffusion = [=, this] {
       if (!diffusion_on) return DiffusionPart<D>{};
@@ -278,15 +287,13 @@ void Simulation<D>::build_graph() {
     graph_.add("fluid_forces", [=, this] {
       const DiffusionPart<D> diffusion_part = diffusion();
       for_blocks(n, [&](IndexRange r) {
-        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, particles_.position,
-                        particles_.velocity, particles_.mass, particles_.density, particles_.pressure,
-                        derivatives_.pressure_over_density2, derivatives_.tension_over_density2, diffusion_part,
+        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, pair_state_, particles_.velocity,
+                        particles_.pressure, derivatives_.tension_over_density2, diffusion_part,
                         derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
       if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
-    }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure", "pressure_over_density2",
-                  "tension_over_density2", "density_gradient"},
+    }, {.reads = {"list", "kind", "pair_state", "velocity", "pressure", "tension_over_density2", "density_gradient"},
         .writes = {"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"}});
     if (diffusion_on && !kdk) {  // Verlet integrates the rate: add the diffusion to it
       graph_.add("add_density_diffusion", [=, this] {
@@ -470,6 +477,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"density_previous", {bytes(p.density_previous)}},
           {"pressure", {bytes(p.pressure)}},
           {"position_mass", {bytes(position_mass_)}},
+          {"pair_state", {bytes(pair_state_)}},
           {"tension_density", {bytes(p.tension_density)}},
           {"density_rate", {bytes(d.density_rate)}},
           {"drag_rate", {bytes(d.drag_rate)}},

@@ -97,6 +97,7 @@ class Simulation {
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
   FixedPointSum<D> cohesion_sums_;   // the cohesion stage's once-per-pair sums
   std::vector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
+  std::vector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;

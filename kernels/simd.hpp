@@ -104,6 +104,39 @@ inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records,
 #endif
 }
 
+// The same for records of 8 doubles: one 64-byte load a lane, transposed in 24 shuffles.
+inline std::array<Batch, 8> gather_records(const std::array<double, 8>* records, const std::uint32_t* index) {
+#if defined(__AVX512F__)
+  __m512d r[8];
+  for (int l = 0; l < 8; ++l) r[l] = _mm512_loadu_pd(records[index[l]].data());
+  // Pairs of lanes: t[2m] = (f0 of 2m, 2m+1; f2 …; f4 …; f6 …), t[2m+1] the odd fields.
+  __m512d t[8];
+  for (int m = 0; m < 4; ++m)
+    t[2 * m] = _mm512_unpacklo_pd(r[2 * m], r[2 * m + 1]), t[2 * m + 1] = _mm512_unpackhi_pd(r[2 * m], r[2 * m + 1]);
+  // Quads: u[…] = (f of lanes 0–3 | f + 4 of lanes 0–3) for lanes 0–3, the same for lanes 4–7.
+  const __m512i low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  __m512d u[8];
+  for (int q = 0; q < 2; ++q) {  // lanes 4q … 4q + 3
+    const __m512d even_a = t[4 * q], odd_a = t[4 * q + 1], even_b = t[4 * q + 2], odd_b = t[4 * q + 3];
+    u[4 * q + 0] = _mm512_permutex2var_pd(even_a, low, even_b);   // f0 | f4
+    u[4 * q + 1] = _mm512_permutex2var_pd(odd_a, low, odd_b);     // f1 | f5
+    u[4 * q + 2] = _mm512_permutex2var_pd(even_a, high, even_b);  // f2 | f6
+    u[4 * q + 3] = _mm512_permutex2var_pd(odd_a, high, odd_b);    // f3 | f7
+  }
+  std::array<Batch, 8> fields;
+  for (int f = 0; f < 4; ++f) {
+    // u[f] = (f: lanes 0–3 in 128-bit blocks 0, 1 | f + 4: blocks 2, 3); u[4 + f] the same for lanes 4–7.
+    fields[static_cast<std::size_t>(f)] = Batch(_mm512_shuffle_f64x2(u[f], u[4 + f], 0x44));
+    fields[static_cast<std::size_t>(f + 4)] = Batch(_mm512_shuffle_f64x2(u[f], u[4 + f], 0xEE));
+  }
+  return fields;
+#else
+  std::array<Batch, 8> fields;
+  for (std::size_t f = 0; f < 8; ++f) fields[f] = Batch([&](auto l) { return records[index[l]][f]; });
+  return fields;
+#endif
+}
+
 // The instruction set the compiler was allowed to use for this build.
 constexpr const char* simd_instruction_set() {
 #if defined(__AVX512F__)

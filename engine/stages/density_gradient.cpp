@@ -29,18 +29,17 @@ constexpr auto lower_triangle() {
 
 template <int D, class Kernel>
 void density_gradient(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
-                      std::span<const Vec<D>> position, std::span<const double> mass,
-                      std::span<const double> density, std::span<Vec<D>> gradient) {
+                      std::span<const PairState> state, std::span<Vec<D>> gradient) {
   static constexpr auto lower = lower_triangle<D>();
   using Entries = std::make_index_sequence<lower.size()>;
   gather_pairs<D>(
-      range, list, Segment::FluidNear, W.support(), position, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
+      range, list, Segment::FluidNear, W.support(), state, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
-        const Batch density_j = p.gather(density);
-        const Batch weight = p.gather(mass) / density_j * gradient_factor(W, p);  // V_j F
+        const Batch density_j = p.density_j;
+        const Batch weight = p.mass_j / density_j * gradient_factor(W, p);  // V_j F
         // Σ V_j (ρ_j − ρ_i) F x_ij, and the lower triangle of −Σ V_j F x_ij x_ijᵀ.
         return [&]<std::size_t... k>(std::index_sequence<k...>) {
-          return std::tuple{(weight * (density_j - density[p.i])) * p.xij,
+          return std::tuple{(weight * (density_j - state[p.i][D + 1])) * p.xij,
                             ((-weight * p.xij[lower[k].second]) * p.xij[lower[k].first])...};
         }(Entries{});
       },
@@ -59,8 +58,7 @@ void density_gradient(IndexRange range, const NeighbourList& list, const Kernel&
 
 #define SPH_INSTANTIATE(D, K)                                                                                  \
   template void density_gradient<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const Kind>,      \
-                                       std::span<const Vec<D>>, std::span<const double>, std::span<const double>, \
-                                       std::span<Vec<D>>);
+                                       std::span<const PairState>, std::span<Vec<D>>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

@@ -5,16 +5,17 @@
 // kernel is cut by a free surface or a wall, since L_i renormalises for the missing neighbours.
 // With ∇_i W_ij = F x_ij (x_ij = x_i − x_j, F = W'/r < 0), L_i = −Σ_j V_j F x_ij x_ijᵀ is
 // symmetric positive definite. A particle whose L_i is near singular (fewer than D independent
-// neighbours: splash) gets a zero gradient, so its diffusion falls back to the plain form.
+// neighbours: splash) gets a zero gradient, so its diffusion falls back to the plain form. x, m
+// and ρ come packed (engine/pair_loop.hpp, PairState).
 #include <span>
 
 #include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
 
 namespace sph::engine {
 
 template <int D, class Kernel>
 void density_gradient(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
-                      std::span<const Vec<D>> position, std::span<const double> mass,
-                      std::span<const double> density, std::span<Vec<D>> gradient);
+                      std::span<const PairState> state, std::span<Vec<D>> gradient);
 
 }  // namespace sph::engine

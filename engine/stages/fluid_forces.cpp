@@ -11,11 +11,11 @@ namespace sph::engine {
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
-                  std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                  std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
-                  std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
+                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const Vec<D>> velocity,
+                  std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
                   std::span<double> nearest_fluid_partner) {
+  const auto density = [&](std::size_t i) { return state[i][D + 1]; };
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
   const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
   // Everything but the pressure: viscosity, and the artificial stress where it is on.
@@ -30,26 +30,26 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
     }
     if (viscosity.alpha > 0)
       a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
-                                     density[i], density_j, viscosity.eta2, F) * p.xij;
+                                     density(i), density_j, viscosity.eta2, F) * p.xij;
     else
-      a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density[i], density_j, viscosity.eta2) * vij;
+      a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij;
     return a;
   };
   const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
-    return pressure_term(mass_j, pressure_over_density2[p.i], p.gather(pressure_over_density2), F) * p.xij;
+    return pressure_term(mass_j, state[p.i][D + 2], p.pressure_over_density2_j, F) * p.xij;
   };
   // The two pressure forms below, each with δ-SPH's term (or none) appended to its contributions.
   with_diffusion_form(diffusion, [&](auto form) {
     constexpr DiffusionTerm Form = decltype(form)::value;
     if (!control.enabled) {
       gather_pairs<D>(
-          range, list, Segment::FluidNear, W.support(), position, fluid,
+          range, list, Segment::FluidNear, W.support(), state, fluid,
           [&](const Pairs<D>& p) {
-            const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+            const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
             BatchVec<D> a = sum_form(p, F, mass_j);
             a += other_terms(p, F, mass_j, density_j);
             return std::tuple_cat(std::tuple{a, Smallest{p.r}},
-                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density[p.i]));
+                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density(p.i)));
           },
           [&](std::size_t i, const auto& sums) {
             acceleration[i] = std::get<0>(sums);
@@ -60,20 +60,20 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
     }
     // Both pressure forms and C_i, the form chosen per particle once its sums are known.
     gather_pairs<D>(
-        range, list, Segment::FluidNear, W.support(), position, fluid,
+        range, list, Segment::FluidNear, W.support(), state, fluid,
         [&](const Pairs<D>& p) {
           const std::size_t i = p.i;
-          const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
+          const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
           const BatchVec<D> difference =
-              (-mass_j * (p.gather(pressure) - pressure[i]) / (density[i] * density_j) * F) * p.xij;
+              (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
           return std::tuple_cat(std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
                                            mass_j / density_j * W.W(p.r), Smallest{p.r}},
-                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density[i]));
+                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density(i)));
         },
         [&](std::size_t i, const auto& sums) {
           const auto& [others, sum, difference] = std::tie(std::get<0>(sums), std::get<1>(sums), std::get<2>(sums));
           nearest_fluid_partner[i] = std::get<4>(sums);
-          const double concentration = std::get<3>(sums) + mass[i] / density[i] * W.W(0.0);  // C_i
+          const double concentration = std::get<3>(sums) + state[i][D] / density(i) * W.W(0.0);  // C_i
           const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
           acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
           store_diffusion<Form>(diffusion, i, sums);
@@ -85,11 +85,9 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
   template void fluid_forces<D, K>(IndexRange, const NeighbourList&, const K&,                  \
                                    const ViscosityModel&, const ArtificialStress&,              \
                                    const TensileControl&, std::span<const Kind>,                 \
-                                   std::span<const Vec<D>>, std::span<const Vec<D>>,            \
+                                   std::span<const PairState>, std::span<const Vec<D>>,          \
                                    std::span<const double>, std::span<const double>,            \
-                                   std::span<const double>, std::span<const double>,            \
-                                   std::span<const double>, const DiffusionPart<D>&,             \
-                                   std::span<Vec<D>>, std::span<double>);
+                                   const DiffusionPart<D>&, std::span<Vec<D>>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

@@ -5,7 +5,7 @@
 // zero) and, from the same pairs, each fluid particle's nearest fluid partner within the kernel's
 // support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp), and,
 // where δ-SPH is on, each fluid particle's density diffusion rate D_i over the same pairs
-// (stages/density_diffusion.hpp).
+// (stages/density_diffusion.hpp). x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState).
 #include <span>
 
 #include "density_diffusion.hpp"
@@ -41,9 +41,8 @@ struct TensileControl {
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
-                  std::span<const Kind> kind, std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                  std::span<const double> mass, std::span<const double> density, std::span<const double> pressure,
-                  std::span<const double> pressure_over_density2, std::span<const double> tension_over_density2,
+                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const Vec<D>> velocity,
+                  std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
                   std::span<double> nearest_fluid_partner);
 

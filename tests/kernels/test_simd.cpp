@@ -70,6 +70,16 @@ TEST_CASE("simd: gather_records transposes records[index[l]] into one batch per 
     for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
 }
 
+TEST_CASE("simd: gather_records of 8 doubles transposes records[index[l]] into one batch per field") {
+  std::vector<std::array<double, 8>> records(20);
+  for (std::size_t n = 0; n < records.size(); ++n)
+    for (std::size_t f = 0; f < 8; ++f) records[n][f] = static_cast<double>(10 * n + f) + 0.25;
+  const std::array<std::uint32_t, 8> index{19, 0, 7, 7, 3, 12, 1, 18};
+  const auto fields = sph::kernels::gather_records(records.data(), index.data());
+  for (std::size_t f = 0; f < 8; ++f)
+    for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
+}
+
 TEST_CASE("simd: the reciprocal square root is within 4 ulp of 1/sqrt over 30 decades, batch = scalar") {
   // r² of neighbour pairs spans (1e-9 h)² to (4h)² for h from 1 µm to 0.1 m: 1e-30 … 1; test wider.
   double worst = 0.0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/stages/fluid_forces.hpp"
+#include "support/pair_state.hpp"
 
 namespace sph::test {
 
@@ -19,8 +20,8 @@ std::vector<double> diffusion_rate(const engine::NeighbourList& list, const Kern
   const std::vector<double> zero(n, 0.0);
   std::vector<engine::Vec<D>> acceleration(n);
   std::vector<double> nearest(n), rate(n);
-  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, x, v, mass, density, zero, zero,
-                          {}, {delta, gradient, rate}, acceleration, nearest);
+  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero), v,
+                          zero, {}, {delta, gradient, rate}, acceleration, nearest);
   return rate;
 }
 

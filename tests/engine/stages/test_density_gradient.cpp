@@ -9,6 +9,7 @@
 #include "engine/stages/density_gradient.hpp"
 #include "kernels/quintic_mod.hpp"
 #include "support/diffusion_rate.hpp"
+#include "support/pair_state.hpp"
 
 using namespace sph;
 using engine::Kind;
@@ -42,6 +43,9 @@ struct Patch {
     }
   }
   std::size_t at(int row, int col) const { return static_cast<std::size_t>(row * 13 + col); }
+  std::vector<engine::PairState> state() const {
+    return test::pair_state<2>(x, mass, density, std::vector<double>(x.size(), 0.0));
+  }
 };
 }  // namespace
 
@@ -49,8 +53,7 @@ TEST_CASE("renormalised density gradient: exact for a linear density, inside and
   const kernels::QuinticMod<2> W(h);
   const Patch patch(W.support());
   std::vector<Vec<2>> gradient(patch.x.size());
-  engine::density_gradient<2>({0, patch.x.size()}, patch.list, W, patch.kind, patch.x, patch.mass, patch.density,
-                              gradient);
+  engine::density_gradient<2>({0, patch.x.size()}, patch.list, W, patch.kind, patch.state(), gradient);
   // L renormalises for whatever neighbours a particle has, so only rounding is left (relative to
   // |∇ρ| ≈ 6e4 kg/m⁴, against sums of terms ~ρ/h ≈ 5e6): 1e-9 is far above it, far below any error
   // of the plain SPH gradient (which misses half the kernel at the surface: tens of percent).
@@ -69,7 +72,8 @@ TEST_CASE("renormalised density gradient: a particle with one partner gets none"
   const std::vector<Vec<2>> x{Vec<2>(0, 0), Vec<2>(dx, 0)};
   const std::vector<double> mass{1e-5, 1e-5}, rho{1000.0, 1001.0};
   std::vector<Vec<2>> gradient(2, Vec<2>(1, 1));
-  engine::density_gradient<2>({0, 2}, list, W, kind, x, mass, rho, gradient);  // L has rank 1
+  engine::density_gradient<2>({0, 2}, list, W, kind, test::pair_state<2>(x, mass, rho, {0.0, 0.0}),
+                              gradient);  // L has rank 1
   CHECK(gradient[0] == Vec<2>::Zero());
   CHECK(gradient[1] == Vec<2>::Zero());
 }
@@ -79,7 +83,7 @@ TEST_CASE("density diffusion, Antuono form: a linear density is left alone, also
   const Patch patch(W.support());
   const std::size_t n = patch.x.size();
   std::vector<Vec<2>> gradient(n);
-  engine::density_gradient<2>({0, n}, patch.list, W, patch.kind, patch.x, patch.mass, patch.density, gradient);
+  engine::density_gradient<2>({0, n}, patch.list, W, patch.kind, patch.state(), gradient);
   const engine::DensityDiffusion delta{0.1, h, 20.0, 1000.0, 0.0, 0.01 * h * h};
   const auto antuono =
       test::diffusion_rate<2>(patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density, gradient);

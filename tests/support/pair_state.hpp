@@ -1,0 +1,18 @@
+#pragma once
+// Stage inputs packed as the engine packs them each step (engine/pair_loop.hpp, PairState).
+#include <vector>
+
+#include "engine/pair_loop.hpp"
+
+namespace sph::test {
+
+template <int D>
+std::vector<engine::PairState> pair_state(const std::vector<engine::Vec<D>>& x, const std::vector<double>& mass,
+                                          const std::vector<double>& density,
+                                          const std::vector<double>& pressure_over_density2) {
+  std::vector<engine::PairState> state(x.size());
+  engine::pack_pair_state<D>({0, x.size()}, x, mass, density, pressure_over_density2, state);
+  return state;
+}
+
+}  // namespace sph::test
