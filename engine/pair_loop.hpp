@@ -74,8 +74,8 @@ struct Pairs {
   Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
   BatchMask inside;  // lanes holding a pair within the support
   bool full = false;  // all 8 lanes hold entries of the segment
-  Batch mass_j;       // m_j, in a loop over PositionMass or PairState records (zero otherwise)
-  Batch density_j, pressure_over_density2_j;  // ρ_j and p_j/ρ_j², in a loop over PairState records
+  Batch mass_j;       // m_j: set only in a loop over PositionMass or PairState records
+  Batch density_j, pressure_over_density2_j;  // ρ_j and p_j/ρ_j²: set only in a loop over PairState records
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
@@ -156,8 +156,8 @@ inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
 }
 
 // The loop, over positions (gathered coordinate by coordinate) or PositionMass or PairState
-// records (one load a lane, j's other fields with them). flatten: the term and the SIMD library's helpers are inlined into the
-// loop, so a batch stays in registers.
+// records (one load a lane, j's other fields with them). flatten: the term and the SIMD
+// library's helpers are inlined into the loop, so a batch stays in registers.
 template <int D, class Positions, class Active, class Term, class Finish>
 [[gnu::flatten]] inline void pair_batches(IndexRange range, const NeighbourList& list, Segment segment, double support,
                                           Positions x, Active&& active, Term&& term, Finish&& finish) {

@@ -83,17 +83,20 @@ inline Batch gather(const double* base, const std::uint32_t* index, int stride) 
 // Records of 4 doubles, one per particle: fields f of records[index[l]] for the 8 lanes, as 4
 // batches. With AVX-512 each lane's record is one 32-byte load and the 8 loads are transposed in
 // registers (8 loads and 12 shuffles, against 4 hardware gathers of 8 loads each); otherwise lane
-// by lane. Either way each batch holds exactly the stored doubles.
+// by lane. Either way each batch holds exactly the stored doubles. The shuffles take their
+// zero-masked forms with every lane kept (`all`): the plain ones start from an undefined
+// register, which GCC 12 reports as (maybe-)uninitialized wherever they are inlined.
 inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records, const std::uint32_t* index) {
 #if defined(__AVX512F__)
+  constexpr __mmask8 all = 0xFF;
   const auto pair_of = [&](int a, int b) {  // records index[a] and index[b] in the low and high halves
-    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(records[index[a]].data())),
-                              _mm256_loadu_pd(records[index[b]].data()), 1);
+    const __m512d low_half = _mm512_maskz_insertf64x4(all, _mm512_setzero_pd(), _mm256_loadu_pd(records[index[a]].data()), 0);
+    return _mm512_maskz_insertf64x4(all, low_half, _mm256_loadu_pd(records[index[b]].data()), 1);
   };
   const __m512d r0 = pair_of(0, 4), r1 = pair_of(1, 5), r2 = pair_of(2, 6), r3 = pair_of(3, 7);
   // t0 = (f0 of 0, 1; f2 of 0, 1 | the same of 4, 5), t1 the same for f1 and f3; t2, t3 for 2, 3 and 6, 7.
-  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
-  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+  const __m512d t0 = _mm512_maskz_unpacklo_pd(all, r0, r1), t1 = _mm512_maskz_unpackhi_pd(all, r0, r1);
+  const __m512d t2 = _mm512_maskz_unpacklo_pd(all, r2, r3), t3 = _mm512_maskz_unpackhi_pd(all, r2, r3);
   const __m512i low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
   return {Batch(_mm512_permutex2var_pd(t0, low, t2)), Batch(_mm512_permutex2var_pd(t1, low, t3)),
           Batch(_mm512_permutex2var_pd(t0, high, t2)), Batch(_mm512_permutex2var_pd(t1, high, t3))};
@@ -107,12 +110,14 @@ inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records,
 // The same for records of 8 doubles: one 64-byte load a lane, transposed in 24 shuffles.
 inline std::array<Batch, 8> gather_records(const std::array<double, 8>* records, const std::uint32_t* index) {
 #if defined(__AVX512F__)
+  constexpr __mmask8 all = 0xFF;
   __m512d r[8];
   for (int l = 0; l < 8; ++l) r[l] = _mm512_loadu_pd(records[index[l]].data());
   // Pairs of lanes: t[2m] = (f0 of 2m, 2m+1; f2 …; f4 …; f6 …), t[2m+1] the odd fields.
   __m512d t[8];
   for (int m = 0; m < 4; ++m)
-    t[2 * m] = _mm512_unpacklo_pd(r[2 * m], r[2 * m + 1]), t[2 * m + 1] = _mm512_unpackhi_pd(r[2 * m], r[2 * m + 1]);
+    t[2 * m] = _mm512_maskz_unpacklo_pd(all, r[2 * m], r[2 * m + 1]),
+    t[2 * m + 1] = _mm512_maskz_unpackhi_pd(all, r[2 * m], r[2 * m + 1]);
   // Quads: u[…] = (f of lanes 0–3 | f + 4 of lanes 0–3) for lanes 0–3, the same for lanes 4–7.
   const __m512i low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
   __m512d u[8];
@@ -126,8 +131,8 @@ inline std::array<Batch, 8> gather_records(const std::array<double, 8>* records,
   std::array<Batch, 8> fields;
   for (int f = 0; f < 4; ++f) {
     // u[f] = (f: lanes 0–3 in 128-bit blocks 0, 1 | f + 4: blocks 2, 3); u[4 + f] the same for lanes 4–7.
-    fields[static_cast<std::size_t>(f)] = Batch(_mm512_shuffle_f64x2(u[f], u[4 + f], 0x44));
-    fields[static_cast<std::size_t>(f + 4)] = Batch(_mm512_shuffle_f64x2(u[f], u[4 + f], 0xEE));
+    fields[static_cast<std::size_t>(f)] = Batch(_mm512_maskz_shuffle_f64x2(all, u[f], u[4 + f], 0x44));
+    fields[static_cast<std::size_t>(f + 4)] = Batch(_mm512_maskz_shuffle_f64x2(all, u[f], u[4 + f], 0xEE));
   }
   return fields;
 #else
