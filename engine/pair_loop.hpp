@@ -46,19 +46,21 @@ void pack_position_mass(IndexRange range, std::span<const Vec<D>> position, std:
   }
 }
 
-// x, m, ρ and p/ρ² in one 64-byte record (x_0 … x_{D−1}, m, ρ, p/ρ², zero padding): j's fields in
-// the loops of the density gradient and the momentum equation, packed once the step's pressures
-// are known; their batches read them with one load a lane.
+// x, m, ρ, p/ρ² and the density δ-SPH diffuses in one 64-byte record (x_0 … x_{D−1}, m, ρ, p/ρ²,
+// ρ − ρ̄ or ρ, zero padding): j's fields in the loops of the density gradient and the momentum
+// equation, packed once the step's pressures are known; their batches read them with one load a lane.
 using PairState = std::array<double, 8>;
 
+// `density_mean` empty: δ-SPH diffuses ρ itself.
 template <int D>
 void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::span<const double> mass,
                      std::span<const double> density, std::span<const double> pressure_over_density2,
-                     std::span<PairState> out) {
+                     std::span<const double> density_mean, std::span<PairState> out) {
   for (std::size_t i = range.begin; i < range.end; ++i) {
     PairState record{};
     for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
     record[D] = mass[i], record[D + 1] = density[i], record[D + 2] = pressure_over_density2[i];
+    record[D + 3] = density_mean.empty() ? density[i] : density[i] - density_mean[i];
     out[i] = record;
   }
 }
@@ -76,6 +78,7 @@ struct Pairs {
   bool full = false;  // all 8 lanes hold entries of the segment
   Batch mass_j;       // m_j: set only in a loop over PositionMass or PairState records
   Batch density_j, pressure_over_density2_j;  // ρ_j and p_j/ρ_j²: set only in a loop over PairState records
+  Batch diffused_density_j;  // what δ-SPH diffuses (ρ_j or ρ_j − ρ̄_j): the same
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
@@ -187,7 +190,8 @@ template <int D, class Positions, class Active, class Term, class Finish>
           const auto fields = kernels::gather_records(x.data(), p.j.data());
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
           p.mass_j = fields[D];
-          if constexpr (with_state) p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2];
+          if constexpr (with_state)
+            p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2], p.diffused_density_j = fields[D + 3];
         } else {
           p.xij = xi - p.gather(x);
         }

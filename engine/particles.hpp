@@ -28,6 +28,7 @@ struct Particles {
   std::vector<double> density_previous;   // ρ^{n-1}
   std::vector<double> pressure;           // from the equation of state, each step
   std::vector<double> tension_density;    // ρ̃ = Σ m_j W̃_ij, where a scene needs it
+  std::vector<double> density_mean;       // ρ̄, δ-SPH's running mean of ρ (Model::diffusion_memory)
 
   std::size_t size() const { return id.size(); }
 
@@ -42,6 +43,7 @@ struct Particles {
     density_previous.push_back(rho);
     pressure.push_back(0.0);
     tension_density.push_back(0.0);
+    density_mean.push_back(rho);
   }
 
   // Calls f with the same field of each of `sets`: the one list of fields.
@@ -49,7 +51,7 @@ struct Particles {
   static void zip_fields(F&& f, Sets&... sets) {
     f(sets.id...), f(sets.kind...), f(sets.mass...), f(sets.position...), f(sets.velocity...),
         f(sets.velocity_previous...), f(sets.density...), f(sets.density_previous...), f(sets.pressure...),
-        f(sets.tension_density...);
+        f(sets.tension_density...), f(sets.density_mean...);
   }
   template <class F>
   void for_each_field(F&& f) {

@@ -133,7 +133,7 @@ namespace {
 using Fields = std::vector<std::string>;
 const Fields particle_fields{"id",       "kind",     "mass",     "position",        "velocity",
                              "velocity_previous",   "density",  "density_previous", "pressure",
-                             "tension_density"};
+                             "tension_density", "density_mean"};
 // What a domain check may change: it removes escaped particles and asks for a rebuild.
 const Fields domain_check{"kind", "velocity", "velocity_previous", "rebuild_request"};
 Fields operator+(Fields a, const Fields& b) {
@@ -242,15 +242,19 @@ void Simulation<D>::build_graph() {
           .writes = {"density", "pressure", "pressure_over_density2"}});
     }
 
-    // x, m, ρ and p/ρ² packed, one 64-byte record a particle, for the loops of the density
-    // gradient and the fluid forces (engine/pair_loop.hpp).
+    // x, m, ρ, p/ρ² and the density δ-SPH diffuses packed, one 64-byte record a particle, for the
+    // loops of the density gradient and the fluid forces (engine/pair_loop.hpp).
+    const bool diffusion_memory = model_.density_diffusion > 0.0 && model_.diffusion_memory > 0.0;
+    auto density_mean = [=, this] {
+      return diffusion_memory ? std::span<const double>(particles_.density_mean) : std::span<const double>();
+    };
     pair_state_.resize(n);
     graph_.add("pair_state", [=, this] {
       for_blocks(n, [&](IndexRange r) {
         pack_pair_state<D>(r, particles_.position, particles_.mass, particles_.density,
-                           derivatives_.pressure_over_density2, pair_state_);
+                           derivatives_.pressure_over_density2, density_mean(), pair_state_);
       });
-    }, {.reads = {"position", "mass", "density", "pressure_over_density2"}, .writes = {"pair_state"}});
+    }, {.reads = {"position", "mass", "density", "pressure_over_density2", "density_mean"}, .writes = {"pair_state"}});
 
     // δ-SPH: the renormalised density gradient (Antuono's form) here; the diffusion rate itself is
     // summed in the fluid-force stage's loop over the same pairs (stages/density_diffusion.hpp).
@@ -428,6 +432,15 @@ void Simulation<D>::build_graph() {
         check_finite("apply_density_diffusion", "density", particles_.density, 1);
       }, {.reads = {"step", "kind", "diffusion_rate", "density"}, .writes = {"density"}});
     }
+    if (diffusion_memory) {  // kick-drift-kick only (scenarios/numerics.cpp)
+      const double memory_time = model_.diffusion_memory * model_.h / model_.c0;
+      graph_.add("density_mean", [=, this] {
+        const double dt = last_step_.dt;
+        for_blocks(n, [&](IndexRange r) {
+          update_density_mean(r, dt, memory_time, particles_.density, particles_.density_mean);
+        });
+      }, {.reads = {"step", "density", "density_mean"}, .writes = {"density_mean"}});
+    }
     if (kdk) {
       graph_.add("kdk_close", [=, this] {
         for_blocks(n, [&](IndexRange r) {
@@ -479,6 +492,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"position_mass", {bytes(position_mass_)}},
           {"pair_state", {bytes(pair_state_)}},
           {"tension_density", {bytes(p.tension_density)}},
+          {"density_mean", {bytes(p.density_mean)}},
           {"density_rate", {bytes(d.density_rate)}},
           {"drag_rate", {bytes(d.drag_rate)}},
           {"pressure_over_density2", {bytes(d.pressure_over_density2)}},

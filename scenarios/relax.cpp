@@ -13,6 +13,7 @@ void append_particles(engine::Particles<D>& to, const engine::Particles<D>& from
   for (std::size_t i : by_id) {
     to.add(from.kind[i], from.mass[i], from.position[i], from.velocity[i], from.density[i]);
     to.density_previous.back() = from.density_previous[i];
+    to.density_mean.back() = from.density_mean[i];
     to.velocity_previous.back() = from.velocity_previous[i];
   }
 }
@@ -38,7 +39,7 @@ engine::Particles<D> relax_drop(const engine::Particles<D>& drop, engine::Model 
   for (std::size_t i = 0; i < relaxed.size(); ++i) {
     relaxed.velocity[i].setZero();
     relaxed.velocity_previous[i].setZero();
-    relaxed.density_previous[i] = relaxed.density[i];
+    relaxed.density_previous[i] = relaxed.density_mean[i] = relaxed.density[i];
   }
   return relaxed;
 }
@@ -56,6 +57,7 @@ void relax_drops(engine::Particles<D>& particles, const std::vector<DropRelaxati
       particles.position[i] = relaxed.position[k];
       particles.density[i] = relaxed.density[k];
       particles.density_previous[i] = relaxed.density_previous[k];
+      particles.density_mean[i] = relaxed.density_mean[k];
       particles.velocity[i] = particles.velocity_previous[i] = drop.velocity(relaxed.position[k]);
     }
   }

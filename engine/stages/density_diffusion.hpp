@@ -57,14 +57,15 @@ decltype(auto) with_diffusion_form(const DiffusionPart<D>& part, F&& f) {
 }
 
 // One batch's term of D_i / (2 δ h c0), −V_j ψ_ij F r²/(r² + η²), as a one-part tuple to append
-// to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r.
+// to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r. ψ_ij is
+// taken of the diffused density (ρ, or ρ − ρ̄ with a memory: p.diffused_density_j and i's).
 template <DiffusionTerm Form, int D>
 inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, const Batch& mass_j,
-                           const Batch& density_j, double density_i) {
+                           const Batch& density_j, double diffused_density_i) {
   if constexpr (Form == DiffusionTerm::Off) {
     return std::tuple<>{};
   } else {
-    Batch psi = density_j - density_i;
+    Batch psi = p.diffused_density_j - diffused_density_i;
     if constexpr (Form == DiffusionTerm::Antuono) {  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji, with x_ji = −x_ij
       BatchVec<D> gradient_sum = p.gather(part.gradient);
       gradient_sum += BatchVec<D>(part.gradient[p.i]);
@@ -84,5 +85,10 @@ inline void store_diffusion(const DiffusionPart<D>& part, std::size_t i, const S
 
 void apply_density_diffusion(IndexRange range, double factor, std::span<const Kind> kind,
                              std::span<const double> diffusion_rate, std::span<double> target);
+
+// ρ̄ ← ρ̄ + (1 − e^{−Δt/τ}) (ρ − ρ̄): the running mean of ρ over τ that δ-SPH with a memory leaves
+// alone (Model::diffusion_memory), after the step's last density write.
+void update_density_mean(IndexRange range, double dt, double memory_time, std::span<const double> density,
+                         std::span<double> density_mean);
 
 }  // namespace sph::engine

@@ -49,7 +49,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
             BatchVec<D> a = sum_form(p, F, mass_j);
             a += other_terms(p, F, mass_j, density_j);
             return std::tuple_cat(std::tuple{a, Smallest{p.r}},
-                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density(p.i)));
+                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[p.i][D + 3]));
           },
           [&](std::size_t i, const auto& sums) {
             acceleration[i] = std::get<0>(sums);
@@ -68,7 +68,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
               (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
           return std::tuple_cat(std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
                                            mass_j / density_j * W.W(p.r), Smallest{p.r}},
-                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, density(i)));
+                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[i][D + 3]));
         },
         [&](std::size_t i, const auto& sums) {
           const auto& [others, sum, difference] = std::tie(std::get<0>(sums), std::get<1>(sums), std::get<2>(sums));

@@ -1,7 +1,8 @@
 #pragma once
 // δ-SPH's density diffusion rate D_i as the fluid-force stage sums it (engine/stages/
 // fluid_forces, density_diffusion), for particles at rest without pressure or viscosity; the
-// stage's other outputs are dropped. An empty `gradient` selects Fourtakas's form.
+// stage's other outputs are dropped. An empty `gradient` selects Fourtakas's form; a
+// `density_mean` makes ρ − ρ̄ the diffused density (Model::diffusion_memory).
 #include <vector>
 
 #include "engine/stages/fluid_forces.hpp"
@@ -14,13 +15,14 @@ std::vector<double> diffusion_rate(const engine::NeighbourList& list, const Kern
                                    const engine::DensityDiffusion& delta, const std::vector<engine::Kind>& kind,
                                    const std::vector<engine::Vec<D>>& x, const std::vector<double>& mass,
                                    const std::vector<double>& density,
-                                   std::span<const engine::Vec<D>> gradient = {}) {
+                                   std::span<const engine::Vec<D>> gradient = {},
+                                   std::span<const double> density_mean = {}) {
   const std::size_t n = x.size();
   const std::vector<engine::Vec<D>> v(n, engine::Vec<D>::Zero());
   const std::vector<double> zero(n, 0.0);
   std::vector<engine::Vec<D>> acceleration(n);
   std::vector<double> nearest(n), rate(n);
-  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero), v,
+  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero, density_mean), v,
                           zero, {}, {delta, gradient, rate}, acceleration, nearest);
   return rate;
 }

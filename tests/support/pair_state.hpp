@@ -9,9 +9,10 @@ namespace sph::test {
 template <int D>
 std::vector<engine::PairState> pair_state(const std::vector<engine::Vec<D>>& x, const std::vector<double>& mass,
                                           const std::vector<double>& density,
-                                          const std::vector<double>& pressure_over_density2) {
+                                          const std::vector<double>& pressure_over_density2,
+                                          std::span<const double> density_mean = {}) {
   std::vector<engine::PairState> state(x.size());
-  engine::pack_pair_state<D>({0, x.size()}, x, mass, density, pressure_over_density2, state);
+  engine::pack_pair_state<D>({0, x.size()}, x, mass, density, pressure_over_density2, density_mean, state);
   return state;
 }
 

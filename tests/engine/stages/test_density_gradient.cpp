@@ -1,6 +1,7 @@
 // δ-SPH's Antuono form (engine/stages/density_gradient, density_diffusion in fluid_forces): the renormalised
 // gradient is exact for a linear density, also where a free surface cuts the kernel, and the
-// diffusion then leaves a linear density alone, which the Fourtakas form without gravity does not.
+// diffusion then leaves a linear density alone, which the Fourtakas form without gravity does not;
+// with a memory it diffuses ρ − ρ̄ only, and leaves a liquid at rest alone whatever its density.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -96,4 +97,38 @@ TEST_CASE("density diffusion, Antuono form: a linear density is left alone, also
     CAPTURE(i);
     CHECK(std::abs(antuono[i]) < 1e-8 * std::abs(fourtakas[surface]));
   }
+}
+
+TEST_CASE("density diffusion with a memory: a liquid at rest is left alone, a fluctuation about the mean is diffused") {
+  const kernels::QuinticMod<2> W(h);
+  Patch patch(W.support());
+  const std::size_t n = patch.x.size();
+  // A curved density, as near a drop's surface, where Antuono's form (exact for linear fields only) diffuses.
+  for (std::size_t i = 0; i < n; ++i) patch.density[i] = 1000.0 + 2e8 * patch.x[i].squaredNorm();  // +2.9 kg/m³ at the corner
+  const engine::DensityDiffusion delta{0.1, h, 20.0, 1000.0, 0.0, 0.01 * h * h};
+  const auto rate = [&](std::span<const double> mean) {
+    std::vector<Vec<2>> gradient(n);
+    const auto state = test::pair_state<2>(patch.x, patch.mass, patch.density, std::vector<double>(n, 0.0), mean);
+    engine::density_gradient<2>({0, n}, patch.list, W, patch.kind, state, gradient);
+    return test::diffusion_rate<2>(patch.list, W, delta, patch.kind, patch.x, patch.mass, patch.density, gradient, mean);
+  };
+  const auto plain = rate({});
+  const std::size_t inside = patch.at(3, 6);
+  REQUIRE(std::abs(plain[inside]) > 1.0);  // kg/(m³ s): about 2 δ h c0 ∇²ρ
+  // At rest ρ̄ = ρ: nothing to diffuse, exactly.
+  for (const double r : rate(patch.density)) CHECK(r == 0.0);
+  // A uniform mean: the differences are ρ's own, so the rate is plain δ-SPH's (up to rounding).
+  const auto uniform = rate(std::vector<double>(n, 1000.0));
+  for (std::size_t i = 0; i < n; ++i) CHECK(uniform[i] == doctest::Approx(plain[i]).epsilon(1e-9).scale(1.0));
+}
+
+TEST_CASE("density diffusion's running mean relaxes towards rho by 1 - exp(-dt/tau) a step") {
+  const std::vector<double> density{1010.0, 990.0};
+  std::vector<double> mean{1000.0, 1000.0};
+  const double tau = 2e-5;
+  engine::update_density_mean({0, 2}, tau * std::log(2.0), tau, density, mean);  // half way
+  CHECK(mean[0] == doctest::Approx(1005.0).epsilon(1e-14));
+  CHECK(mean[1] == doctest::Approx(995.0).epsilon(1e-14));
+  engine::update_density_mean({0, 2}, 50 * tau, tau, density, mean);  // e^-50: there
+  CHECK(mean[0] == doctest::Approx(1010.0).epsilon(1e-14));
 }
