@@ -47,7 +47,7 @@ struct Model {
   double density_diffusion = 0.0;
   DiffusionForm diffusion_form = DiffusionForm::Antuono;
   // What δ-SPH diffuses: ρ itself (0), or ρ − ρ̄, ρ̄ its running mean over this many h/c0
-  // (kick-drift-kick only). A liquid at rest (ρ = ρ̄) is then left alone, whatever its density
+  // (Antuono form only). A liquid at rest (ρ = ρ̄) is then left alone, whatever its density
   // profile; fluctuations faster than the mean are diffused as before.
   double diffusion_memory = 0.0;
   // Monaghan's (2000) artificial stress where p < 0: ε, 0 = none (exponent n = 4, reference

@@ -432,7 +432,9 @@ void Simulation<D>::build_graph() {
         check_finite("apply_density_diffusion", "density", particles_.density, 1);
       }, {.reads = {"step", "kind", "diffusion_rate", "density"}, .writes = {"density"}});
     }
-    if (diffusion_memory) {  // kick-drift-kick only (scenarios/numerics.cpp)
+    // ρ̄ after the step's last density write (Model::diffusion_memory).
+    auto add_density_mean = [=, this] {
+      if (!diffusion_memory) return;
       const double memory_time = model_.diffusion_memory * model_.h / model_.c0;
       graph_.add("density_mean", [=, this] {
         const double dt = last_step_.dt;
@@ -440,8 +442,9 @@ void Simulation<D>::build_graph() {
           update_density_mean(r, dt, memory_time, particles_.density, particles_.density_mean);
         });
       }, {.reads = {"step", "density", "density_mean"}, .writes = {"density_mean"}});
-    }
+    };
     if (kdk) {
+      add_density_mean();
       graph_.add("kdk_close", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           kdk_close<D>(r, last_step_.dt, particles_.kind, derivatives_.acceleration, derivatives_.drag_rate,
@@ -469,6 +472,7 @@ void Simulation<D>::build_graph() {
                     "velocity", "velocity_previous", "density", "density_previous"},
           .writes = Fields{"position", "velocity", "velocity_previous", "density", "density_previous", "time"} +
                     domain_check});
+      add_density_mean();
       add_particle_shift();
     }
   });

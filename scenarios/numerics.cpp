@@ -14,7 +14,7 @@ void declare_numerics(ParamSet& p, const NumericsDefaults& d) {
   p.define("tait_tension", "pressure-kernel");
   p.define("delta_sph", fmt::format("{:g}", d.remedies.delta_sph));
   p.define("delta_sph_form", "antuono");
-  p.define("delta_sph_memory", "0");
+  p.define("delta_sph_memory", fmt::format("{:g}", d.remedies.delta_sph_memory));
   p.define("artificial_stress", "0");
   p.define("shifting", fmt::format("{:g}", d.remedies.shifting));
   p.define("shifting_gate", fmt::format("{:g}", d.remedies.shifting_gate));
@@ -64,9 +64,10 @@ void apply_numerics(const ParamSet& p, const Resolution& res, engine::Model& m) 
   m.shifting_gate = p.real("shifting_gate");
   m.cfl = p.real("cfl");
   m.integrator = p.choice("integrator") == "verlet" ? Integrator::Verlet : Integrator::KickDriftKick;
-  if (m.diffusion_memory > 0.0 && (m.integrator != Integrator::KickDriftKick || m.diffusion_form != DiffusionForm::Antuono))
-    throw BadInput(fmt::format("parameter delta_sph_memory = {:g} needs integrator = kdk and delta_sph_form = antuono "
-                               "(else it must be 0)", m.diffusion_memory));
+  // Fourtakas' form subtracts a hydrostatic density, which the running mean already holds.
+  if (m.density_diffusion > 0.0 && m.diffusion_memory > 0.0 && m.diffusion_form != DiffusionForm::Antuono)
+    throw BadInput(fmt::format("parameter delta_sph_memory = {:g} needs delta_sph_form = antuono "
+                               "(set delta_sph_memory = 0 with fourtakas)", m.diffusion_memory));
   m.fixed_dt = p.real("dt");
   m.dt_floor = p.real("dt_floor") * m.cfl * m.h / m.c0;
   m.skin = p.real("skin") * res.dx;

@@ -10,6 +10,7 @@ namespace sph::scenarios {
 // The remedies for a liquid under tension a scene ships with (engine/model.hpp).
 struct TensionRemedies {
   double delta_sph = 0.0;
+  double delta_sph_memory = 0.0;  // h/c0
   double shifting = 0.0;
   double shifting_gate = 0.0;  // dx
 };
@@ -23,13 +24,14 @@ struct NumericsDefaults {
 
 // Every scene of a drop with cohesion (docs/fast-impacts.md) ships two remedies. δ-SPH in the
 // Antuono form takes the particle-scale noise of a fast impact to 5.5% of its kinetic energy (28%
-// without), lets the We 27.5 sheet spread to the experiment's 1.756 (1.577 without) and leaves σ
-// as it was to 2% (3D oscillation period +2.0%, 2D +0.15%). Shifting gated on pairs (A = 12, a
-// fluid partner closer than 0.7 dx) opens the pairs the fast sheet still forms (34% of its fluid
-// → 0.6%) and leaves a pair-free drop as it is (the same period to the last bit). The lattice (a
-// kernel test: it must show the bare kernel's pairing) and the dam break (DualSPHysics' setup as
-// validated) keep none.
-inline constexpr TensionRemedies drop_remedies{.delta_sph = 0.1, .shifting = 12.0, .shifting_gate = 0.7};
+// without) and lets the We 27.5 sheet spread to the experiment's 1.756 (1.577 without); it diffuses
+// ρ − ρ̄, ρ̄ each particle's running mean over 10 h/c0, because the plain form leaves a 3D drop at
+// rest no equilibrium (its Laplace jump rose 2.8 Pa/ms, σ_effective −16%; with the memory −7.8%).
+// Shifting gated on pairs (A = 12, a fluid partner closer than 0.7 dx) opens the pairs the fast
+// sheet still forms (34% of its fluid → 0.6%) and leaves a pair-free drop as it is (the same period
+// to the last bit). The lattice (a kernel test: it must show the bare kernel's pairing) and the dam
+// break (DualSPHysics' setup as validated) keep none.
+inline constexpr TensionRemedies drop_remedies{.delta_sph = 0.1, .delta_sph_memory = 10.0, .shifting = 12.0, .shifting_gate = 0.7};
 
 // h/dx = 2.0 in 2D and 3D. Measured (README, "Surface tension"): at h/dx = 1.3 a 2D drop jams
 // into a soft solid (a mode-2 oscillation sticks at its largest deformation), and a 3D drop's

@@ -53,7 +53,7 @@ std::vector<ParamSpec> make_registry() {
        "renormalised gradients (Antuono 2010), or the hydrostatic one only (Fourtakas 2019)", 0, 0, false, false,
        {"antuono", "fourtakas"}},
       {"delta_sph_memory", T::Real, "h/c0", "delta-SPH diffuses rho minus its running mean over this time, leaving a "
-       "liquid at rest alone (0 = rho itself; kick-drift-kick, Antuono form)", 0, 1e4},
+       "liquid at rest alone (0 = rho itself; Antuono form only)", 0, 1e4},
       {"artificial_stress", T::Real, "", "Monaghan's artificial stress epsilon where p < 0 (0 = none; 0.2 is usual)",
        0, 1},
       {"shifting", T::Real, "", "particle shifting coefficient A, shift = -A h |v| dt grad C (0 = none; 2 is usual ungated)",

@@ -103,10 +103,11 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     return sorted(v);
   };
   // Every drop scene diffuses density (δ-SPH, Antuono form: the renormalised gradient first, the
-  // diffusion rate inside fluid_forces) and shifts the particles of pairs (the gated shift).
+  // diffusion rate inside fluid_forces, of ρ minus its running mean) and shifts the particles of
+  // pairs (the gated shift).
   auto unshifted = [&](std::initializer_list<const char*> extra) {
     auto v = with(kdk_core, extra);
-    for (auto e : {"apply_density_diffusion", "density_gradient"}) v.push_back(e);
+    for (auto e : {"apply_density_diffusion", "density_gradient", "density_mean"}) v.push_back(e);
     return sorted(v);
   };
   auto drop = [&](std::initializer_list<const char*> extra) {
@@ -135,8 +136,8 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   undamped.emplace_back("damping_rate", "0");
   CHECK(graph_of<2>("laplace", undamped) == drop({"cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
-  // δ-SPH's Fourtakas form needs no gradient.
-  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"shifting", "0"}}) ==
+  // δ-SPH's Fourtakas form needs no gradient; nor, without a memory, a running mean.
+  CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"delta_sph_memory", "0"}, {"shifting", "0"}}) ==
         with(kdk_core, {"apply_density_diffusion", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
@@ -152,10 +153,11 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}, {"sigma", "0"}}) ==
         sorted({"accelerations", "continuity", "equation_of_state", "fluid_forces", "neighbours", "pair_state",
                 "time_step", "verlet_update"}));
-  // Verlet integrates the diffusion as part of the density rate; the shift closes its step too.
+  // Verlet integrates the diffusion as part of the density rate; the running mean and the shift
+  // close its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
         sorted({"accelerations", "add_density_diffusion", "apply_shift", "cohesion", "continuity",
-                "density_gradient", "equation_of_state", "fluid_forces", "neighbours",
+                "density_gradient", "density_mean", "equation_of_state", "fluid_forces", "neighbours",
                 "pair_state", "particle_shift", "position_mass", "time_step", "verlet_update"}));
 }
 

@@ -51,8 +51,8 @@ TEST_CASE("bad input: parameters") {
       {"run impact --set wall_layers=1 --out OUT", "parameter wall_layers = 1: the wall must be at least as deep"},
       {"run laplace --set tension_diagnostics=false --out OUT", "scene laplace needs rho~"},
       {"run lattice --set d0=1e-3 --out OUT", "the block must be at least 16 dx wide"},
-      {"run impact --set delta_sph_memory=10 --set integrator=verlet --out OUT",
-       "parameter delta_sph_memory = 10 needs integrator = kdk and delta_sph_form = antuono"},
+      {"run impact --set delta_sph_form=fourtakas --out OUT",
+       "parameter delta_sph_memory = 10 needs delta_sph_form = antuono"},
   };
   for (const auto& c : cases) check_rejected(c);
 }

@@ -15,7 +15,13 @@
 // (A = 12, 0.7 dx) became the drop scenes' default (docs/fast-impacts.md): a physics change. It
 // opens the pairs these coarse runs form (clumped peak 1.6% → 0.32% in 2D, 6.2% → 0.39% in 3D), so
 // 2D φ_max 1.6617 → 1.6039 (−3.5%) at 3.55 → 3.10 ms, 1686 → 1690 steps; 3D φ_max 1.3578 → 1.3558
-// (−0.15%) at 2.95 → 3.00 ms, 546 → 547 steps.
+// (−0.15%) at 2.95 → 3.00 ms, 546 → 547 steps. δ-SPH's memory (delta_sph_memory = 10 h/c0: it
+// diffuses ρ minus its running mean, docs/fast-impacts.md) became the drop scenes' default: a
+// physics change; with it these runs pair no particle at all (clumped peak 0.32% → 0% in 2D, 0.39%
+// → 0% in 3D), noise peak 1.9% → 2.4% (2D), 3.3% → 4.3% (3D) of the kinetic energy at contact;
+// 2D φ_max 1.6039 → 1.6890 (+5.3%) at 3.10 → 3.55 ms, 1690 → 1695 steps; 3D φ_max 1.3558 →
+// 1.3378 (−1.3%) at 3.00 ms, 547 → 548 steps. With delta_sph_memory = 0 both runs give the former
+// values and checksums to the bit.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -33,20 +39,20 @@ nlohmann::json run_impact(int dim, const char* dx) {
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6039155728790677).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.1005127437937827).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 1690);
-  CHECK(s["checksum"].get<std::string>() == "4a83c8a8b6f1b5b1");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9890358908999597).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6889925677895241).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.5514859005647206).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 1695);
+  CHECK(s["checksum"].get<std::string>() == "fb1f2f32e2f91de5");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9851197820603976).epsilon(1e-12));
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.355824813957974).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.0002696999172622).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 547);
-  CHECK(s["checksum"].get<std::string>() == "e239ddc92b427a80");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.419566133107563).epsilon(1e-12));
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.3378357970304795).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.9998214218286465).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == 548);
+  CHECK(s["checksum"].get<std::string>() == "d7e779c2cf681e73");
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4235157486095578).epsilon(1e-12));
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
