@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/csv.hpp"
@@ -82,27 +83,30 @@ std::string most_frequent_limit(const nlohmann::json& limits) {
 }
 
 // Energy drift relative to the largest kinetic energy: from energy.csv (total energy) or, for
-// impacts, phi.csv (the dissipated column is what the total has lost).
-std::string energy_drift(const nlohmann::json& s) {
-  if (s.contains("energy")) return format_number(s["energy"]["drift_over_max_kinetic"].get<double>());
+// impacts, phi.csv (the dissipated column is what the total has lost, so a gain is negative loss).
+std::optional<double> energy_drift(const nlohmann::json& s) {
+  if (s.contains("energy")) return s["energy"]["drift_over_max_kinetic"].get<double>();
   if (s.contains("impact") && s["impact"].contains("energy_J")) {
     const auto& e = s["impact"]["energy_J"];
-    return format_number(-e["final_dissipated"].get<double>() / e["initial_kinetic"].get<double>());
+    return -e["final_dissipated"].get<double>() / e["initial_kinetic"].get<double>();
   }
-  return "-";
+  return std::nullopt;
 }
 
-std::string outcome(const nlohmann::json& s) {
+}  // namespace
+
+std::string stability_outcome(const nlohmann::json& s) {
   if (s.contains("failure")) return "unstable: " + s["failure"].get<std::string>();
   const auto& f = s["final_state"];
   if (f["clumped_fraction"].get<double>() > 0.01)
     return "unstable: particles clumped (over 1% have a neighbour closer than dx/2)";
   if (f["max_density_error"].get<double>() > 0.1) return "unstable: density error above 10%";
-  if (s.contains("energy") && s["energy"]["drift_over_max_kinetic"].get<double>() > 1.0)
-    return "unstable: energy grew by more than the largest kinetic energy";
+  // Free drops and impacts alike: an impact can only lose energy.
+  if (energy_drift(s).value_or(0.0) > 1.0) return "unstable: energy grew by more than the largest kinetic energy";
   return "stable";
 }
 
+namespace {
 // One unit a case; a run that fails numerically is an outcome the table states, not a failed unit.
 class Stability final : public Study {
  public:
@@ -132,14 +136,14 @@ class Stability final : public Study {
       for (const auto& [k, v] : overrides)
         if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
       const auto& f = s["final_state"];
-      const std::string result = outcome(s);
+      const std::string result = stability_outcome(s);
       const std::string why = unit.spec["meant_to_fail"].get<std::string>();
       const bool as_meant = (result == "stable") == why.empty();
       not_as_meant += as_meant ? 0 : 1;
       table.add_text_row({name, scene, std::to_string(unit.spec["dim"].get<int>()), parameters,
                           unit.spec["policy"].get<std::string>(), std::to_string(s["steps"].get<long>()),
                           most_frequent_limit(s["dt_limited_by"]), format_number(f["max_density_error"].get<double>()),
-                          energy_drift(s),
+                          energy_drift(s) ? format_number(*energy_drift(s)) : "-",
                           f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
                           format_number(f["clumped_fraction"].get<double>()),
                           s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",

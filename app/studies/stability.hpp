@@ -12,4 +12,8 @@ namespace sph::app::studies {
 
 const Study& stability_study();  // one unit a case: case00, case01, ...
 
+// A run's outcome from its summary.json: "stable", or "unstable: " and why (a failure, over 1%
+// clumped, a density error above 10%, or energy gained beyond the largest kinetic energy).
+std::string stability_outcome(const nlohmann::json& summary);
+
 }  // namespace sph::app::studies

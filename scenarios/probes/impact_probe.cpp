@@ -15,7 +15,10 @@ namespace sph::scenarios {
 
 namespace {
 constexpr std::array<double, 5> paper_instants{0.0, 2e-3, 4.5e-3, 9.5e-3, 14.8e-3};  // s after contact
-constexpr double liftoff_confirmation = 0.2e-3;  // s without contact before lift-off is declared
+// s without contact before lift-off is declared: a 2D drop leaves the wall for 0.5-0.9 ms and
+// lands again on its base while it still pushes off (its centre of mass speeds up from 0.05 to
+// 0.24 m/s after the gap), which 0.2 ms took for the lift-off.
+constexpr double liftoff_confirmation = 1e-3;
 }  // namespace
 
 template <int D>

@@ -59,6 +59,26 @@ TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   CHECK(s["phi_spread_max"].get<double>() >= s["phi_max"].get<double>() - 0.2e-3 / 2.18e-3);
 }
 
+namespace {
+// The rebound speed is taken at lift-off: after it only gravity acts on the centre of mass
+// (pairwise internal forces cancel), so the speed at the end of the run is lower by g Δt, to the
+// sampling interval (0.05 ms, 5e-4 m/s of g Δt) and the wall's last push within its reach. A
+// lift-off declared while the drop can still land and push off again breaks it.
+void check_free_flight_after_liftoff(const nlohmann::json& s) {
+  REQUIRE(!s["contact_time_ms"].is_null());
+  const auto& rebound = s["impact"]["rebound"];
+  const double g = s["params"]["gravity"].get<double>();
+  const double t_liftoff = s["impact"]["contact_started_at_s"].get<double>() + 1e-3 * s["contact_time_ms"].get<double>();
+  const double v_liftoff = rebound["com_vertical_velocity_at_liftoff_m_per_s"].get<double>();
+  const double v_final = rebound["final_com_vertical_velocity_m_per_s"].get<double>();
+  MESSAGE("lift-off at " << s["contact_time_ms"].get<double>() << " ms, " << v_liftoff << " m/s, final " << v_final);
+  const double flight = s["sim_time_s"].get<double>() - t_liftoff;
+  CHECK(flight > 0.9e-3);
+  CHECK(v_liftoff - v_final == doctest::Approx(g * flight).epsilon(0.1));
+  CHECK(rebound["restitution"].get<double>() == doctest::Approx(v_liftoff / rebound["com_speed_at_contact_m_per_s"].get<double>()));
+}
+}  // namespace
+
 TEST_CASE("impact measurements: restitution at lift-off, the wall's compression energy") {
   // A coarse 2D impact run to 1 ms after lift-off (12 ms of contact here, 14 s).
   const auto s = sph::test::run_summary(
@@ -67,22 +87,12 @@ TEST_CASE("impact measurements: restitution at lift-off, the wall's compression 
   const auto& rebound = s["impact"]["rebound"];
   const double v0 = s["params"]["v0"].get<double>(), g = s["params"]["gravity"].get<double>();
   const double t_contact = s["impact"]["contact_started_at_s"].get<double>();
-  const double t_liftoff = t_contact + 1e-3 * s["contact_time_ms"].get<double>();
   const double v_contact = rebound["com_speed_at_contact_m_per_s"].get<double>();
-  const double v_liftoff = rebound["com_vertical_velocity_at_liftoff_m_per_s"].get<double>();
-  const double v_final = rebound["final_com_vertical_velocity_m_per_s"].get<double>();
-  MESSAGE("contact speed " << v_contact << ", lift-off " << v_liftoff << ", final " << v_final);
   // Falling from rest at v0, the drop cannot arrive faster than free fall makes it; the wall's
   // reach (2h, beyond the contact zone) may have slowed it by a few per mille.
   CHECK(v_contact <= v0 + g * t_contact);
   CHECK(v_contact > 0.99 * v0);
-  // The rebound speed is taken at lift-off: after it only gravity acts on the centre of mass
-  // (pairwise internal forces cancel), so the speed at the end of the run is lower by g Δt, to the
-  // sampling interval (0.05 ms, 5e-4 m/s of g Δt) and the wall's last push within its reach.
-  const double flight = s["sim_time_s"].get<double>() - t_liftoff;
-  CHECK(flight > 0.9e-3);
-  CHECK(v_liftoff - v_final == doctest::Approx(g * flight).epsilon(0.1));
-  CHECK(rebound["restitution"].get<double>() == doctest::Approx(v_liftoff / v_contact));
+  check_free_flight_after_liftoff(s);
   // The wall's particles store compression energy while the drop presses on them (booked as
   // dissipated before it was counted) and give it back once the drop has left. Not to the last
   // bit: a wall particle whose density (continuity, floored at ρ0) is still above ρ0 when its last
@@ -91,4 +101,14 @@ TEST_CASE("impact measurements: restitution at lift-off, the wall's compression 
   CHECK(energy["peak_wall_internal"].get<double>() > 1e-3 * energy["kinetic_at_contact"].get<double>());
   CHECK(energy["peak_wall_internal"].get<double>() < 0.2 * energy["kinetic_at_contact"].get<double>());
   CHECK(energy["final_wall_internal"].get<double>() < 1e-6 * energy["peak_wall_internal"].get<double>());
+}
+
+TEST_CASE("impact measurements: a drop that leaves the wall briefly and lands again has not lifted off") {
+  // The 2D Section 2.1 impact (dx = 0.04 mm, 65 s on one core) leaves the wall at 8.0 ms for
+  // 0.7 ms, lands on its base while it still pushes off (its centre of mass speeds up from 0.05 to
+  // 0.24 m/s) and leaves for good at 12.6 ms. Lift-off is declared after 1 ms without contact; the
+  // former 0.2 ms took the first gap, and the speed after it then rose instead of falling at g.
+  const auto s = sph::test::run_summary(
+      "run impact --dim 2 --set t_end=20e-3 --set run_until=liftoff --set frame_every=0", "impact");
+  check_free_flight_after_liftoff(s);
 }
