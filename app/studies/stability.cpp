@@ -137,13 +137,14 @@ class Stability final : public Study {
         if (last.count(k) && k != "frame_every") parameters += (parameters.empty() ? "" : " ") + k + "=" + last[k], last.erase(k);
       const auto& f = s["final_state"];
       const std::string result = stability_outcome(s);
+      const std::optional<double> drift = energy_drift(s);
       const std::string why = unit.spec["meant_to_fail"].get<std::string>();
       const bool as_meant = (result == "stable") == why.empty();
       not_as_meant += as_meant ? 0 : 1;
       table.add_text_row({name, scene, std::to_string(unit.spec["dim"].get<int>()), parameters,
                           unit.spec["policy"].get<std::string>(), std::to_string(s["steps"].get<long>()),
                           most_frequent_limit(s["dt_limited_by"]), format_number(f["max_density_error"].get<double>()),
-                          energy_drift(s) ? format_number(*energy_drift(s)) : "-",
+                          drift ? format_number(*drift) : "-",
                           f["min_pair_distance_over_dx"].is_number() ? format_number(f["min_pair_distance_over_dx"].get<double>()) : "-",
                           format_number(f["clumped_fraction"].get<double>()),
                           s.contains("phi_max") && s["phi_max"].is_number() ? format_number(s["phi_max"].get<double>()) : "-",
