@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include <Eigen/Cholesky>
+
 #include "kernels/cubic_spline.hpp"
 #include "pair_loop.hpp"
 #include "parallel.hpp"
@@ -85,6 +87,60 @@ double velocity_noise(const Simulation<D>& sim) {
           const double self = p.mass[i] * W.W(0.0);  // i is part of its own neighbourhood mean
           const Vec<D> mean = (momentum + self * p.velocity[i]) / (weight + self);
           noise += 0.5 * p.mass[i] * (p.velocity[i] - mean).squaredNorm();
+        });
+    return noise;
+  }, [](double a, double b) { return a + b; });
+}
+
+template <int D>
+double velocity_noise_beyond_linear(const Simulation<D>& sim) {
+  const auto& p = sim.particles();
+  const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
+  const double h = W.h;
+  const std::span<const Vec<D>> x(p.position);
+  const std::span<const Vec<D>> v(p.velocity);
+  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
+  // The fit's moments in one vector: Σw, Σw d, Σw d dᵀ, Σw v, Σw v dᵀ, d = (x_j − x_i)/h.
+  constexpr int first_moment = 1, second_moment = first_moment + D, velocity = second_moment + D * D,
+                velocity_moment = velocity + D, moments = velocity_moment + D * D;
+  using Fit = Eigen::Matrix<double, D + 1, D + 1>;
+  using Rhs = Eigen::Matrix<double, D + 1, D>;
+  return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
+    double noise = 0.0;
+    gather_pairs<D>(
+        range, sim.neighbours(), Segment::FluidNear, W.support(), x, fluid,
+        [&](const Pairs<D>& pairs) {
+          const Batch w = pairs.gather(p.mass) * W.W(pairs.r);
+          const BatchVec<D> d = Batch(-1.0 / h) * pairs.xij;
+          const BatchVec<D> vj = pairs.gather(v);
+          BatchVec<moments> m;
+          m[0] = w;
+          for (int a = 0; a < D; ++a) {
+            const Batch wd = w * d[a];
+            m[first_moment + a] = wd;
+            for (int b = 0; b < D; ++b) m[second_moment + a * D + b] = wd * d[b];
+            m[velocity + a] = w * vj[a];
+            for (int b = 0; b < D; ++b) m[velocity_moment + a * D + b] = w * vj[a] * d[b];
+          }
+          return m;
+        },
+        [&](std::size_t i, const Vec<moments>& m) {
+          if (!fluid(i)) return;
+          const double self = p.mass[i] * W.W(0.0);  // i at d = 0 is part of its own fit
+          Fit A;
+          Rhs B;
+          A(0, 0) = m[0] + self;
+          B.row(0) = (m.template segment<D>(velocity) + self * p.velocity[i]).transpose();
+          for (int a = 0; a < D; ++a) {
+            A(0, 1 + a) = A(1 + a, 0) = m[first_moment + a];
+            for (int b = 0; b < D; ++b) A(1 + a, 1 + b) = m[second_moment + a * D + b];
+            for (int c = 0; c < D; ++c) B(1 + a, c) = m[velocity_moment + c * D + a];
+          }
+          const Eigen::LDLT<Fit> solver(A);
+          Vec<D> reference = B.row(0).transpose() / A(0, 0);  // the mean, where the fit is undetermined
+          if (solver.info() == Eigen::Success && solver.rcond() > 1e-6)
+            reference = solver.solve(B).row(0).transpose();
+          noise += 0.5 * p.mass[i] * (p.velocity[i] - reference).squaredNorm();
         });
     return noise;
   }, [](double a, double b) { return a + b; });
@@ -184,6 +240,7 @@ double nearest_fluid_pair2(const Simulation<D>& sim) {
 #define SPH_INSTANTIATE(D)                                       \
   template Energy energy<D>(const Simulation<D>&);               \
   template double velocity_noise<D>(const Simulation<D>&);       \
+  template double velocity_noise_beyond_linear<D>(const Simulation<D>&); \
   template double clumped_fraction<D>(const Simulation<D>&);     \
   template double fluid_pairs_within<D>(const Simulation<D>&, Segment, double); \
   template double nearest_fluid_pair2<D>(const Simulation<D>&);  \

@@ -35,6 +35,16 @@ double fluid_mass(const Particles<D>& p);
 template <int D>
 double velocity_noise(const Simulation<D>& sim);
 
+// The same with ṽ_i the value at x_i of the weighted least-squares linear fit a + B (x − x_i) to
+// the velocities of i and its neighbours: every linear flow has none, also within 2h of a free
+// surface, where the mean alone misses v_i by ∇v times the neighbourhood's centroid offset (up
+// to h), a resolved gradient the mean counts as noise in a thin sheet. The fit's 1 + D
+// parameters absorb some noise too (about (1 + D)/N_eff of white noise over N_eff weighted
+// neighbours, more in a sheet a few particles thick). Where the neighbours do not span D
+// dimensions (a line of particles, an isolated pair) the fit is undetermined and the mean is used.
+template <int D>
+double velocity_noise_beyond_linear(const Simulation<D>& sim);
+
 // The fraction of fluid particles with a fluid neighbour closer than dx/2 (clumped: one close
 // pair is a collision, many are the pairing instability), and the fraction whose Tait pressure
 // is negative (in tension).

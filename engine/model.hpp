@@ -72,6 +72,9 @@ struct Model {
   double wall_viscosity = 0.0;    // m²/s; scenes may change it between steps
   WallDrag wall_drag = WallDrag::Implicit;
   bool tangential_wall_friction = false;  // ν' drags the velocity along the wall only
+  // Monaghan's α against the wall particles alone (fluid pairs keep their own viscosity): damps
+  // the particle-scale approach of fluid to wall. The dam break sets it with its fluid α.
+  double wall_artificial_viscosity = 0.0;
   // The wall's pressure: its own continuity density (dynamic boundary condition), or extrapolated
   // from the fluid (Adami, Hu & Adams 2012).
   WallBoundary wall_boundary = WallBoundary::Dynamic;

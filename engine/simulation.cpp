@@ -317,7 +317,7 @@ void Simulation<D>::build_graph() {
     if (model_.wall) {
       graph_.add("wall_forces", [=, this] {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
-                                    model_.artificial_viscosity, model_.c0, model_.h, tangential};
+                                    model_.wall_artificial_viscosity, model_.c0, model_.h, tangential};
         for_blocks(n, [&](IndexRange r) {
           wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
                          derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate,

@@ -71,6 +71,7 @@ std::vector<ParamSpec> make_registry() {
       {"wall_drag", T::Choice, "", "wall friction integration", 0, 0, false, false, {"implicit", "explicit"}},
       {"wall_friction", T::Choice, "", "the wall viscosity drags the whole velocity (eq. 3), or its tangential part only",
        0, 0, false, false, {"full", "tangential"}},
+      {"wall_alpha", T::Real, "", "Monaghan artificial viscosity against the wall particles only (0 = none)", 0, 10},
       {"wall_boundary", T::Choice, "", "wall pressure: the wall's own continuity density (dynamic boundary condition), "
        "or extrapolated from the fluid (Adami et al. 2012)", 0, 0, false, false, {"dynamic", "extrapolated"}},
       {"integrator", T::Choice, "", "time integrator", 0, 0, false, false, {"verlet", "kdk"}},

@@ -13,6 +13,7 @@ void declare_wall(ParamSet& p) {
   p.define("nu_wall", "1e-2");
   p.define("wall_drag", "implicit");
   p.define("wall_friction", "full");
+  p.define("wall_alpha", "0");
   p.define("wall_boundary", "dynamic");
   p.define("wall_layers", "auto");
   p.define("adhesion", "0");
@@ -24,6 +25,7 @@ void apply_wall(const ParamSet& p, engine::Model& m) {
   m.wall_viscosity = p.real("nu_wall");
   m.wall_drag = p.choice("wall_drag") == "explicit" ? engine::WallDrag::Explicit : engine::WallDrag::Implicit;
   m.tangential_wall_friction = p.choice("wall_friction") == "tangential";
+  m.wall_artificial_viscosity = p.real("wall_alpha");
   m.wall_boundary = p.choice("wall_boundary") == "extrapolated" ? engine::WallBoundary::Extrapolated
                                                                 : engine::WallBoundary::Dynamic;
   Adhesion{p.real("adhesion")}.apply(m);

@@ -46,7 +46,8 @@ void ImpactProbe<D>::sample(const engine::Simulation<D>& sim) {
   rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.contact.wall_surface, com_velocity[D - 1],
                    e.kinetic, engine::velocity_noise(sim),
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.wall_internal,
-                   e.gravity, initial_total_ - e.total(), engine::clumped_fraction(sim), engine::tension_fraction(sim)});
+                   e.gravity, initial_total_ - e.total(), engine::clumped_fraction(sim), engine::tension_fraction(sim),
+                   engine::velocity_noise_beyond_linear(sim)});
 
   if (contact > 0) {
     if (!contact_start_) contact_start_ = t;
@@ -95,11 +96,12 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   const double t0 = contact_start_.value_or(0.0);
   engine::io::CsvTable table({"t_ms", "phi", "phi_extent", "phi_spread", "contact_particles", "com_height_m",
                               "com_vz_m_per_s", "kinetic_J", "noise_J", "surface_J", "internal_J", "wall_internal_J",
-                              "gravity_J", "dissipated_J", "clumped_fraction", "tension_fraction"});
+                              "gravity_J", "dissipated_J", "clumped_fraction", "tension_fraction",
+                              "noise_beyond_linear_J"});
   for (const auto& r : rows_)
     table.add_row({1e3 * (r.t - t0), r.phi, r.phi_extent, r.phi_spread, static_cast<double>(r.contact), r.com_height,
                    r.com_vertical_velocity, r.kinetic, r.noise, r.surface, r.internal, r.wall_internal, r.gravity,
-                   r.dissipated, r.clumped, r.tension});
+                   r.dissipated, r.clumped, r.tension, r.noise_beyond_linear});
   table.write(out / "phi.csv");
 
   std::filesystem::create_directories(out / "snapshots");
@@ -153,17 +155,20 @@ void ImpactProbe<D>::report(const std::filesystem::path& out, nlohmann::json& su
   if (!rows_.empty()) {
     const Row& first = rows_.front();
     const Row& last = rows_.back();
-    double peak_clumped = 0.0, peak_noise = 0.0, peak_wall = 0.0;
+    double peak_clumped = 0.0, peak_noise = 0.0, peak_noise_beyond_linear = 0.0, peak_wall = 0.0;
     for (const Row& r : rows_)
       peak_clumped = std::max(peak_clumped, r.clumped), peak_noise = std::max(peak_noise, r.noise),
+      peak_noise_beyond_linear = std::max(peak_noise_beyond_linear, r.noise_beyond_linear),
       peak_wall = std::max(peak_wall, r.wall_internal);
     const double contact_kinetic = contact_start_ ? row_at(*contact_start_).kinetic : first.kinetic;
     impact["energy_J"] = {{"initial_kinetic", first.kinetic}, {"kinetic_at_contact", contact_kinetic},
                           {"final_kinetic", last.kinetic}, {"final_surface", last.surface},
                           {"final_internal", last.internal}, {"final_wall_internal", last.wall_internal},
                           {"peak_wall_internal", peak_wall}, {"final_dissipated", last.dissipated},
-                          {"peak_noise", peak_noise}};
+                          {"peak_noise", peak_noise}, {"peak_noise_beyond_linear", peak_noise_beyond_linear}};
     impact["peak_noise_over_contact_kinetic"] = contact_kinetic > 0 ? peak_noise / contact_kinetic : 0.0;
+    impact["peak_noise_beyond_linear_over_contact_kinetic"] =
+        contact_kinetic > 0 ? peak_noise_beyond_linear / contact_kinetic : 0.0;
     impact["peak_clumped_fraction"] = peak_clumped;
   }
   summary["impact"] = impact;

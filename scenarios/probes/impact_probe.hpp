@@ -61,6 +61,7 @@ class ImpactProbe final : public Analyzer<D> {
     double com_height, com_vertical_velocity;
     double kinetic, noise, surface, internal, wall_internal, gravity, dissipated;
     double clumped, tension;  // fractions of the fluid: paired closer than dx/2; with p < 0
+    double noise_beyond_linear;  // J, the noise about a local linear fit (engine/diagnostics.hpp)
   };
   const std::vector<Row>& rows() const { return rows_; }
   std::optional<double> contact_start() const { return contact_start_; }

@@ -10,7 +10,7 @@
 namespace sph::scenarios {
 
 namespace {
-constexpr const char* checkpoint_magic = "sphdrop-checkpoint-3";
+constexpr const char* checkpoint_magic = "sphdrop-checkpoint-4";
 
 CheckpointHeader read_header(engine::io::BinaryReader& r) {
   CheckpointHeader h;

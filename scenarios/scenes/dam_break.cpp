@@ -57,7 +57,8 @@ class DamBreak final : public SceneBase<DamBreak> {
     setup.model.gravity = g;
     setup.model.wall = true;
     setup.model.wall_viscosity = fluid.nu;
-    if (p.choice("viscosity") == "artificial") setup.model.artificial_viscosity = p.real("alpha");
+    if (p.choice("viscosity") == "artificial")
+      setup.model.artificial_viscosity = setup.model.wall_artificial_viscosity = p.real("alpha");
 
     // The column, at hydrostatic density: ρ = ρ0 (1 + ρ0 g (H − z)/B)^{1/γ}.
     const double B = fluid.c0 * fluid.c0 * fluid.rho0 / fluid.gamma;

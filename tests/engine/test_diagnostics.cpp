@@ -1,5 +1,5 @@
-// engine::velocity_noise (engine/diagnostics.cpp): the kinetic energy of particle-scale velocity
-// noise, on a drop at rest given chosen velocity fields.
+// engine::velocity_noise and velocity_noise_beyond_linear (engine/diagnostics.cpp): the kinetic
+// energy of particle-scale velocity noise, on a drop at rest given chosen velocity fields.
 #include <doctest/doctest.h>
 
 #include "engine/diagnostics.hpp"
@@ -12,11 +12,15 @@ namespace {
 // A still drop of 2 mm (2D dx 0.05 mm, 3D 0.1 mm; h = 2 dx) with velocities v(position, id): its
 // velocity noise and its kinetic energy.
 template <int D, class Field>
-std::pair<double, double> noise_and_kinetic(Field&& field) {
+engine::Simulation<D> drop_with(Field&& field) {
   auto setup = test::build_scene<D>("still-drop", {{"d0", "2e-3"}});
   auto& p = setup.particles;
   for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field(p.position[i], p.id[i]);
-  engine::Simulation<D> sim(std::move(setup.particles), setup.model);
+  return engine::Simulation<D>(std::move(setup.particles), setup.model);
+}
+template <int D, class Field>
+std::pair<double, double> noise_and_kinetic(Field&& field) {
+  const auto sim = drop_with<D>(field);
   return {engine::velocity_noise(sim), engine::energy(sim).kinetic};
 }
 }  // namespace
@@ -50,4 +54,38 @@ TEST_CASE_TEMPLATE("velocity noise: none in a uniform flow, little in a rotation
       noise_and_kinetic<D>([&](const V&, std::uint32_t id) { return id % 2 ? u : V(-u); });
   MESSAGE("random ±u: noise / kinetic = " << random_noise / random_kinetic);
   CHECK(random_noise > 0.6 * random_kinetic);
+}
+
+TEST_CASE_TEMPLATE("velocity noise beyond a linear fit: none in any linear flow, nearly all of random ±u", V,
+                   Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  // A linear flow with a strong gradient, as in a spreading sheet: a radial stretch plus a shear,
+  // v = G x with G of order v0/R (1000 1/s), and an offset. The mean misses v_i by G times the
+  // centroid offset near the free surface (up to h), so it reads part of it as noise; the fit
+  // reproduces every linear field, so what is left is rounding (1e-12 of the kinetic energy is
+  // 1e-6 of the speed, far above double rounding on sums of some 300 terms of order 1).
+  const auto linear = [](const V& x, std::uint32_t) {
+    V v = V::Constant(0.1);
+    v[0] += 1000.0 * x[0] + 500.0 * x[D - 1];
+    v[D - 1] += -1000.0 * (D - 1) * x[D - 1];
+    return v;
+  };
+  const auto sim = drop_with<D>(linear);
+  const double kinetic = engine::energy(sim).kinetic;
+  const double mean_noise = engine::velocity_noise(sim), fit_noise = engine::velocity_noise_beyond_linear(sim);
+  MESSAGE("linear flow: noise / kinetic about the mean " << mean_noise / kinetic << ", about the fit "
+                                                         << fit_noise / kinetic);
+  CHECK(mean_noise > 1e-4 * kinetic);  // the mean's surface bias, which the fit removes
+  CHECK(fit_noise < 1e-12 * kinetic);
+
+  // Alternating ±u by particle id: no linear field fits it, so the fit, like the mean, leaves
+  // nearly all of it (1 + D parameters over some 40 (2D) and 300 (3D) weighted neighbours absorb a
+  // few percent; measured: see the message).
+  const V u = V::Constant(0.3);
+  const auto noisy = drop_with<D>([&](const V&, std::uint32_t id) { return id % 2 ? u : V(-u); });
+  const double noisy_kinetic = engine::energy(noisy).kinetic;
+  const double noisy_fit = engine::velocity_noise_beyond_linear(noisy), noisy_mean = engine::velocity_noise(noisy);
+  MESSAGE("random ±u: noise / kinetic about the fit " << noisy_fit / noisy_kinetic << ", about the mean "
+                                                      << noisy_mean / noisy_kinetic);
+  CHECK(noisy_fit > 0.6 * noisy_kinetic);
 }

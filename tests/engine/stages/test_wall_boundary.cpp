@@ -73,3 +73,33 @@ TEST_CASE("tangential wall friction: the drag leaves the normal velocity alone")
   engine::kdk_close<3>({0, 2}, dt, kind, zero, drag, {}, velocity);
   CHECK((velocity[0] - std::exp(-drag[0] * 0.5 * dt) * v[0]).norm() < 1e-12);
 }
+
+TEST_CASE("artificial viscosity against the wall: Monaghan's term on approach, none on retreat") {
+  // Fluid particle 0 above wall particle 1 (at rest), no pressure and no wall viscosity, so the
+  // acceleration is −m_j Π_ij ∇_i W_ij alone, Π_ij = −α c0 h (v_ij·x_ij) / (ρ̄ (r² + η²)).
+  engine::NeighbourList list;
+  list.index = {1};
+  list.rows = {{0, 1, 1, 1}, {1, 1, 1, 1}};
+  const kernels::QuinticMod<3> W(h);
+  const std::vector<Kind> kind{Kind::Fluid, Kind::Wall};
+  const std::vector<Vec<3>> x{Vec<3>(0.3 * dx, 0, 1.6 * dx), Vec<3>(0, 0, 0)};
+  const std::vector<double> mass{m, m}, rho{1000.0, 1010.0}, p_rho2{0.0, 0.0};
+  const double alpha = 0.1, c0 = 15.0, eta2 = 0.01 * h * h;
+  const engine::WallFriction friction{0.0, eta2, engine::WallDrag::Implicit, alpha, c0, h, false};
+  const auto acceleration = [&](const Vec<3>& velocity) {
+    const std::vector<Vec<3>> v{velocity, Vec<3>::Zero()};
+    std::vector<Vec<3>> a(2), normal(2);
+    std::vector<double> drag(2);
+    engine::wall_forces<3>({0, 2}, list, W, friction, kind, x, v, mass, rho, p_rho2, a, drag, normal);
+    return a[0];
+  };
+  const Vec<3> xij = x[0] - x[1], approach(0.4, 0.0, -0.5);
+  const double r = xij.norm(), vx = approach.dot(xij);
+  REQUIRE(vx < 0.0);
+  const double pi_ij = -alpha * c0 * h * vx / (0.5 * (rho[0] + rho[1]) * (r * r + eta2));
+  const Vec<3> expected = -m * pi_ij * W.dW(r) / r * xij;
+  const Vec<3> a = acceleration(approach);
+  CHECK((a - expected).norm() < 1e-9 * expected.norm());
+  CHECK(a.dot(xij) > 0.0);  // it pushes the approaching particle back from the wall
+  CHECK(acceleration(-approach).norm() == 0.0);  // a retreating particle feels nothing
+}
