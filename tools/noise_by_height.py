@@ -2,14 +2,16 @@
 """Where an impact's particle-scale velocity noise sits: reads VTK frames (frame_every=T) and
 prints, per frame and per band of height above the wall's top particles (in dx), the number of
 fluid particles, the band's share of the fluid's noise, the vertical part of it, the rms noise
-speed and the mean speed along the wall. The noise is engine::velocity_noise_beyond_linear's:
+speed and the mean speed along the wall; then the same shares for the spreading sheet (where the
+fluid column, in rings of dx about the vertical axis through the origin, is under SHEET dx
+high), the body's lowest SHEET − 1 dx and the body above. The noise is engine::velocity_noise_beyond_linear's:
 v_i minus the value at x_i of the m W-weighted least-squares linear fit to the velocities of i
 and its fluid neighbours, W the cubic B-spline of support SUPPORT (the pressure kernel's, 2h for
 the modified quintic). Percentages of the fluid's kinetic energy in the frame.
 
     tools/noise_by_height.py DX SUPPORT out/impact/frames/frame_00013.vtp [...]
 
-DX and SUPPORT in m. Used for docs/fast-impacts.md; needs python3-vtk9 and numpy."""
+DX and SUPPORT in m; SHEET = 6. Used for docs/fast-impacts.md; needs python3-vtk9 and numpy."""
 import sys
 
 import numpy as np
@@ -17,6 +19,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 FLUID = 0  # engine::Kind::Fluid
+SHEET = 6  # dx: a column lower than this is the spreading sheet
 
 
 def load(path):
@@ -74,6 +77,16 @@ def main():
             print(f"  [{band:2d},{band + 1:2d})  {s.sum():9d}  {band_noise / noise.sum():14.3f}  "
                   f"{noise[s][:, 2].sum() / band_noise:13.2f}  {np.sqrt(2 * noise[s].sum(1).mean()):15.3f}  "
                   f"{np.hypot(v[s, 0], v[s, 1]).mean():.3f}")
+        ring = np.floor(np.hypot(x[:, 0], x[:, 1]) / dx).astype(int)
+        column = np.zeros(ring.max() + 1)
+        np.maximum.at(column, ring, height)
+        sheet = column[ring] < SHEET
+        regions = {"sheet": sheet, f"body, lowest {SHEET - 1} dx": ~sheet & (height < SHEET - 1),
+                   "body above": ~sheet & (height >= SHEET - 1)}
+        print("  region             particles  share of noise  noise / kinetic there")
+        for name, s in regions.items():
+            print(f"  {name:18s} {s.sum():9d}  {noise[s].sum() / noise.sum():14.3f}  "
+                  f"{100 * noise[s].sum() / max(0.5 * (v[s] ** 2).sum(), 1e-300):20.1f}%")
 
 
 if __name__ == "__main__":
