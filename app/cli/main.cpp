@@ -142,7 +142,11 @@ int main(int argc, char** argv) {
   if (study->parsed())
     return cli::guarded([&] {
       nlohmann::json arguments = nlohmann::json::object();
-      if (study_name == "convergence") arguments["dims"] = common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3};
+      if (study_name == "convergence") {
+        arguments["dims"] = common.dim ? std::vector<int>{common.dim} : std::vector<int>{2, 3};
+        for (const auto& assignment : common.assignments)  // --set kernel=K: that kernel alone
+          if (assignment.starts_with("kernel=")) arguments["kernels"] = std::vector<std::string>{assignment.substr(7)};
+      }
       return cli::study_command(common, study_name, study_name, arguments);
     });
   if (collect->parsed()) return cli::guarded([&] { return cli::collect_command(plan_folder); });

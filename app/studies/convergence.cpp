@@ -46,6 +46,12 @@ const std::vector<std::string> kernel_names{"quintic-mod", "cubic", "wendland-c2
 
 std::vector<int> dims_of(const StudyOptions& options) { return options.arguments.at("dims").get<std::vector<int>>(); }
 
+// The kernels compared: all three, or the one the user's --set kernel=… names ("kernels").
+std::vector<std::string> kernels_of(const StudyOptions& options) {
+  return options.arguments.contains("kernels") ? options.arguments.at("kernels").get<std::vector<std::string>>()
+                                               : kernel_names;
+}
+
 // One unit a run; a failed run enters the table with what it reached, as it always has.
 class Convergence final : public Study {
  public:
@@ -55,9 +61,10 @@ class Convergence final : public Study {
   std::vector<Unit> units(const StudyOptions& options) const override {
     std::vector<Unit> units;
     for (int dim : dims_of(options)) {
-      const std::vector<double> spacings = dim == 2 ? std::vector<double>{0.16e-3, 0.08e-3, 0.04e-3, 0.02e-3}
-                                                    : std::vector<double>{0.16e-3, 0.12e-3, 0.08e-3};
-      for (const auto& kernel : kernel_names)
+      const std::vector<double> spacings =
+          dim == 2 ? std::vector<double>{0.16e-3, 0.08e-3, 0.04e-3, 0.02e-3}
+                   : std::vector<double>{0.16e-3, 0.12e-3, 0.1e-3, 0.08e-3, 0.0667e-3, 0.05e-3};
+      for (const auto& kernel : kernels_of(options))
         for (double dx : spacings) {
           const Overrides overrides{{"kernel", kernel}, {"dx", format_number(dx)}, {"nu_wall", "0.01"},
                                     {"run_until", "phi_max"}, {"frame_every", "0"}};
@@ -82,7 +89,7 @@ int Convergence::collect(const StudyOptions& options, const std::vector<UnitResu
                               "error_vs_experiment", "error_vs_finest", "l2_phi_vs_finest"});
   nlohmann::json summary = {{"stated_accuracy", stated_accuracy}};
   for (int dim : dims)
-    for (const auto& kernel : kernel_names) {
+    for (const auto& kernel : kernels_of(options)) {
       std::vector<Row*> group;
       for (auto& r : rows)
         if (r.dim == dim && r.kernel == kernel) group.push_back(&r);

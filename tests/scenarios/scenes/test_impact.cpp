@@ -35,6 +35,16 @@ nlohmann::json run_impact(int dim, const char* dx) {
                                     " --set t_end=4e-3 --set frame_every=0",
                                 "impact");
 }
+// The two noise measures' peaks (engine/diagnostics.hpp), pinned like φ_max; the fit's is the
+// smaller on these runs, as a measure that does not count resolved gradients should be.
+void check_noise(const nlohmann::json& s, double mean_peak, double beyond_linear_peak) {
+  const auto& impact = s["impact"];
+  CHECK(impact["peak_noise_over_contact_kinetic"].get<double>() == doctest::Approx(mean_peak).epsilon(1e-9));
+  CHECK(impact["peak_noise_beyond_linear_over_contact_kinetic"].get<double>() ==
+        doctest::Approx(beyond_linear_peak).epsilon(1e-9));
+  CHECK(impact["peak_noise_beyond_linear_over_contact_kinetic"].get<double>() <
+        impact["peak_noise_over_contact_kinetic"].get<double>());
+}
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
@@ -44,6 +54,7 @@ TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
   CHECK(s["steps"].get<int>() == 1695);
   CHECK(s["checksum"].get<std::string>() == "fb1f2f32e2f91de5");
   CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9851197820603976).epsilon(1e-12));
+  check_noise(s, 0.024008918749580426, 0.0211143466212451);
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
@@ -53,6 +64,7 @@ TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   CHECK(s["steps"].get<int>() == 548);
   CHECK(s["checksum"].get<std::string>() == "d7e779c2cf681e73");
   CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4235157486095578).epsilon(1e-12));
+  check_noise(s, 0.04256122578586223, 0.032247954137266235);
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
