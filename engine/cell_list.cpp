@@ -1,6 +1,9 @@
 #include "cell_list.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "kernels/simd.hpp"
 
 namespace sph::engine {
 
@@ -38,8 +41,11 @@ void CellListSearch<D>::do_build(std::span<const Vec<D>> points, double max_radi
   for (std::size_t c = 0; c < cells; ++c) fill_[2 * c] = cell_start_[c], fill_[2 * c + 1] = others_start_[c];
   for (std::size_t i = 0; i < points.size(); ++i)
     sorted_[fill_[2 * cell_of_[i] + !fluid(i)]++] = static_cast<std::uint32_t>(i);
-  sorted_points_.resize(points.size());
-  for (std::size_t k = 0; k < sorted_.size(); ++k) sorted_points_[k] = points[sorted_[k]];
+  for (int d = 0; d < D; ++d) {
+    auto& coordinate = sorted_coordinates_[static_cast<std::size_t>(d)];
+    coordinate.resize(points.size());
+    for (std::size_t k = 0; k < sorted_.size(); ++k) coordinate[k] = points[sorted_[k]][d];
+  }
 }
 
 template <int D>
@@ -58,13 +64,27 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
     const double g = xi[d] < lower ? lower - xi[d] : (xi[d] > upper ? xi[d] - upper : 0.0);
     return g * g;
   };
+  // |x_i − x_k|² summed over the coordinates in order, as Eigen's squaredNorm does.
+  const kernels::Batch lane([](auto l) { return static_cast<double>(l); });
   auto scan_cell = [&](const std::array<int, D>& c) {
     const std::size_t index = grid_->linear(c);
     const std::uint32_t first = among == Among::NotFluid ? others_start_[index] : cell_start_[index];
     const std::uint32_t last = among == Among::Fluid ? others_start_[index] : cell_start_[index + 1];
-    for (std::uint32_t k = first; k < last; ++k) {
-      const double d2 = (xi - sorted_points_[k]).squaredNorm();
-      if (d2 < r2 && sorted_[k] != i) out.push_back({sorted_[k], d2});
+    for (std::uint32_t k = first; k < last; k += kernels::batch_lanes) {
+      const std::uint32_t count = std::min<std::uint32_t>(kernels::batch_lanes, last - k);
+      const kernels::BatchMask present = lane < static_cast<double>(count);
+      kernels::Batch d2(0.0);
+      for (int d = 0; d < D; ++d) {
+        kernels::Batch x(0.0);
+        kernels::stdx::where(present, x).copy_from(sorted_coordinates_[static_cast<std::size_t>(d)].data() + k,
+                                                   kernels::stdx::element_aligned);
+        const kernels::Batch gap = xi[d] - x;
+        d2 = d == 0 ? gap * gap : d2 + gap * gap;
+      }
+      const kernels::BatchMask inside = present && d2 < r2;
+      if (kernels::stdx::none_of(inside)) continue;
+      for (std::uint32_t l = 0; l < count; ++l)
+        if (inside[l] && sorted_[k + l] != i) out.push_back({sorted_[k + l], d2[l]});
     }
   };
   std::array<int, D> c;

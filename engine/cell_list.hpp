@@ -4,6 +4,8 @@
 // ascending index, so a query among one kind reads one contiguous run per cell). A query scans the
 // cells within ceil(radius / cell) of the point's own, skipping those whose nearest point is out
 // of reach: with half-radius cells that visits about 40% fewer candidates than radius-sized ones.
+// The candidates of a cell are tested 8 at a time (kernels/simd.hpp) and returned in cell order.
+#include <array>
 #include <optional>
 
 #include "cell_grid.hpp"
@@ -27,7 +29,9 @@ class CellListSearch final : public NeighbourSearch<D> {
   std::vector<std::uint32_t> cell_start_;  // points of cell c: sorted_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> others_start_;  // its fluid points end, the others begin, at others_start_[c]
   std::vector<std::uint32_t> sorted_;
-  std::vector<Vec<D>> sorted_points_;      // points_[sorted_[k]], so a query reads them contiguously
+  // points_[sorted_[k]] coordinate by coordinate, so a query reads 8 candidates with one load a
+  // coordinate and tests them in one batch
+  std::array<std::vector<double>, D> sorted_coordinates_;
   std::vector<std::uint32_t> cell_of_, fill_;  // counting-sort scratch, kept between builds
 };
 
