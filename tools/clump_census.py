@@ -10,20 +10,8 @@ DX is the initial spacing in m. Used for docs/fast-impacts.md; needs python3-vtk
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-
-def load(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    point_data = data.GetPointData()
-    fields = {point_data.GetArrayName(k): vtk_to_numpy(point_data.GetArray(k))
-              for k in range(point_data.GetNumberOfArrays())}
-    fields["x"] = vtk_to_numpy(data.GetPoints().GetData())
-    return fields
+from vtk_frames import load
 
 
 def nearest_neighbours(x, chunk=500):

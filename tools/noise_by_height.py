@@ -15,23 +15,12 @@ DX and SUPPORT in m; SHEET = 6. Used for docs/fast-impacts.md; needs python3-vtk
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from vtk_frames import load
 
 FLUID = 0  # engine::Kind::Fluid
 SHEET = 6  # dx: a column lower than this is the spreading sheet
 
-
-def load(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    point_data = data.GetPointData()
-    fields = {point_data.GetArrayName(k): vtk_to_numpy(point_data.GetArray(k))
-              for k in range(point_data.GetNumberOfArrays())}
-    fields["x"] = vtk_to_numpy(data.GetPoints().GetData())
-    return fields
 
 
 def cubic_spline(q):

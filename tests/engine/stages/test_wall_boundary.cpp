@@ -15,6 +15,14 @@ using engine::Vec;
 
 namespace {
 constexpr double dx = 1e-4, h = 2 * dx, m = 1e-9;
+
+// The list of fluid particle 0 with one wall partner, particle 1 (whose own row is empty).
+engine::NeighbourList fluid_above_wall_particle() {
+  engine::NeighbourList list;
+  list.index = {1};
+  list.rows = {{0, 1, 1, 1}, {1, 1, 1, 1}};
+  return list;
+}
 }  // namespace
 
 TEST_CASE("extrapolated wall pressure: the fluid's pressure plus its hydrostatic head, weighted by W") {
@@ -44,9 +52,7 @@ TEST_CASE("extrapolated wall pressure: the fluid's pressure plus its hydrostatic
 
 TEST_CASE("tangential wall friction: the drag leaves the normal velocity alone") {
   // Fluid particle 0 above wall particle 1, moving along and towards the wall.
-  engine::NeighbourList list;
-  list.index = {1};
-  list.rows = {{0, 1, 1, 1}, {1, 1, 1, 1}};
+  const engine::NeighbourList list = fluid_above_wall_particle();
   const kernels::QuinticMod<3> W(h);
   const std::vector<Kind> kind{Kind::Fluid, Kind::Wall};
   const std::vector<Vec<3>> x{Vec<3>(0.3 * dx, 0, dx), Vec<3>(0, 0, 0)};
@@ -77,9 +83,7 @@ TEST_CASE("tangential wall friction: the drag leaves the normal velocity alone")
 TEST_CASE("artificial viscosity against the wall: Monaghan's term on approach, none on retreat") {
   // Fluid particle 0 above wall particle 1 (at rest), no pressure and no wall viscosity, so the
   // acceleration is −m_j Π_ij ∇_i W_ij alone, Π_ij = −α c0 h (v_ij·x_ij) / (ρ̄ (r² + η²)).
-  engine::NeighbourList list;
-  list.index = {1};
-  list.rows = {{0, 1, 1, 1}, {1, 1, 1, 1}};
+  const engine::NeighbourList list = fluid_above_wall_particle();
   const kernels::QuinticMod<3> W(h);
   const std::vector<Kind> kind{Kind::Fluid, Kind::Wall};
   const std::vector<Vec<3>> x{Vec<3>(0.3 * dx, 0, 1.6 * dx), Vec<3>(0, 0, 0)};
