@@ -119,8 +119,9 @@ double velocity_noise_beyond_linear(const Simulation<D>& sim) {
             const Batch wd = w * d[a];
             m[first_moment + a] = wd;
             for (int b = 0; b < D; ++b) m[second_moment + a * D + b] = wd * d[b];
-            m[velocity + a] = w * vj[a];
-            for (int b = 0; b < D; ++b) m[velocity_moment + a * D + b] = w * vj[a] * d[b];
+            const Batch wv = w * vj[a];
+            m[velocity + a] = wv;
+            for (int b = 0; b < D; ++b) m[velocity_moment + a * D + b] = wv * d[b];
           }
           return m;
         },
