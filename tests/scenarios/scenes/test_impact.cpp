@@ -35,36 +35,41 @@ nlohmann::json run_impact(int dim, const char* dx) {
                                     " --set t_end=4e-3 --set frame_every=0",
                                 "impact");
 }
-// The two noise measures' peaks (engine/diagnostics.hpp), pinned like φ_max; the fit's is the
-// smaller on these runs, as a measure that does not count resolved gradients should be.
-void check_noise(const nlohmann::json& s, double mean_peak, double beyond_linear_peak) {
+// A coarse run's pinned values: φ_max, its time, the step count, the state's checksum, the
+// spread's maximum, and the peaks of the two noise measures (engine/diagnostics.hpp).
+struct Pins {
+  double phi_max, t_phi_max_ms;
+  int steps;
+  const char* checksum;
+  double phi_spread_max, noise_peak, noise_beyond_linear_peak;
+};
+
+void check_pins(const nlohmann::json& s, const Pins& pins) {
+  CHECK(s["phi_max"].get<double>() == doctest::Approx(pins.phi_max).epsilon(1e-12));
+  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(pins.t_phi_max_ms).epsilon(1e-12));
+  CHECK(s["steps"].get<int>() == pins.steps);
+  CHECK(s["checksum"].get<std::string>() == pins.checksum);
+  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(pins.phi_spread_max).epsilon(1e-12));
   const auto& impact = s["impact"];
-  CHECK(impact["peak_noise_over_contact_kinetic"].get<double>() == doctest::Approx(mean_peak).epsilon(1e-9));
-  CHECK(impact["peak_noise_beyond_linear_over_contact_kinetic"].get<double>() ==
-        doctest::Approx(beyond_linear_peak).epsilon(1e-9));
-  CHECK(impact["peak_noise_beyond_linear_over_contact_kinetic"].get<double>() <
-        impact["peak_noise_over_contact_kinetic"].get<double>());
+  const double noise = impact["peak_noise_over_contact_kinetic"].get<double>();
+  const double beyond_linear = impact["peak_noise_beyond_linear_over_contact_kinetic"].get<double>();
+  CHECK(noise == doctest::Approx(pins.noise_peak).epsilon(1e-9));
+  CHECK(beyond_linear == doctest::Approx(pins.noise_beyond_linear_peak).epsilon(1e-9));
+  // The fit's measure is the smaller on these runs, as one that does not count resolved
+  // gradients should be.
+  CHECK(beyond_linear < noise);
 }
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  const auto s = run_impact(2, "0.08e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.6889925677895241).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(3.5514859005647206).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 1695);
-  CHECK(s["checksum"].get<std::string>() == "fb1f2f32e2f91de5");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.9851197820603976).epsilon(1e-12));
-  check_noise(s, 0.024008918749580426, 0.0211143466212451);
+  check_pins(run_impact(2, "0.08e-3"), {1.6889925677895241, 3.5514859005647206, 1695, "fb1f2f32e2f91de5",
+                                        1.9851197820603976, 0.024008918749580426, 0.0211143466212451});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  CHECK(s["phi_max"].get<double>() == doctest::Approx(1.3378357970304795).epsilon(1e-12));
-  CHECK(s["t_phi_max_ms"].get<double>() == doctest::Approx(2.9998214218286465).epsilon(1e-12));
-  CHECK(s["steps"].get<int>() == 548);
-  CHECK(s["checksum"].get<std::string>() == "d7e779c2cf681e73");
-  CHECK(s["phi_spread_max"].get<double>() == doctest::Approx(1.4235157486095578).epsilon(1e-12));
-  check_noise(s, 0.04256122578586223, 0.032247954137266235);
+  check_pins(s, {1.3378357970304795, 2.9998214218286465, 548, "d7e779c2cf681e73", 1.4235157486095578,
+                 0.04256122578586223, 0.032247954137266235});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
