@@ -68,45 +68,21 @@ Energy energy(const Simulation<D>& sim) {
 }
 
 template <int D>
-double velocity_noise(const Simulation<D>& sim) {
-  const auto& p = sim.particles();
-  const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
-  const std::span<const Vec<D>> x(p.position);
-  auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
-  return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
-    double noise = 0.0;
-    gather_pairs<D>(  // Σ_j m_j W_ij and Σ_j m_j W_ij v_j
-        range, sim.neighbours(), Segment::FluidNear, W.support(), x, fluid,
-        [&](const Pairs<D>& pairs) {
-          const Batch w = pairs.gather(p.mass) * W.W(pairs.r);
-          return std::tuple{w, w * pairs.gather(std::span<const Vec<D>>(p.velocity))};
-        },
-        [&](std::size_t i, const std::tuple<double, Vec<D>>& sums) {
-          if (!fluid(i)) return;
-          const auto& [weight, momentum] = sums;
-          const double self = p.mass[i] * W.W(0.0);  // i is part of its own neighbourhood mean
-          const Vec<D> mean = (momentum + self * p.velocity[i]) / (weight + self);
-          noise += 0.5 * p.mass[i] * (p.velocity[i] - mean).squaredNorm();
-        });
-    return noise;
-  }, [](double a, double b) { return a + b; });
-}
-
-template <int D>
-double velocity_noise_beyond_linear(const Simulation<D>& sim) {
+VelocityNoise velocity_noise(const Simulation<D>& sim) {
   const auto& p = sim.particles();
   const kernels::CubicSpline<D> W(0.5 * sim.model().narrow_support());
   const double h = W.h;
   const std::span<const Vec<D>> x(p.position);
   const std::span<const Vec<D>> v(p.velocity);
   auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
-  // The fit's moments in one vector: Σw, Σw d, Σw d dᵀ, Σw v, Σw v dᵀ, d = (x_j − x_i)/h.
+  // The fit's moments in one vector: Σw, Σw d, Σw d dᵀ, Σw v, Σw v dᵀ, d = (x_j − x_i)/h; the
+  // mean is Σw v / Σw.
   constexpr int first_moment = 1, second_moment = first_moment + D, velocity = second_moment + D * D,
                 velocity_moment = velocity + D, moments = velocity_moment + D * D;
   using Fit = Eigen::Matrix<double, D + 1, D + 1>;
   using Rhs = Eigen::Matrix<double, D + 1, D>;
-  return reduce_blocks(p.size(), 0.0, [&](IndexRange range) {
-    double noise = 0.0;
+  return reduce_blocks(p.size(), VelocityNoise{}, [&](IndexRange range) {
+    VelocityNoise noise;
     gather_pairs<D>(
         range, sim.neighbours(), Segment::FluidNear, W.support(), x, fluid,
         [&](const Pairs<D>& pairs) {
@@ -127,7 +103,7 @@ double velocity_noise_beyond_linear(const Simulation<D>& sim) {
         },
         [&](std::size_t i, const Vec<moments>& m) {
           if (!fluid(i)) return;
-          const double self = p.mass[i] * W.W(0.0);  // i at d = 0 is part of its own fit
+          const double self = p.mass[i] * W.W(0.0);  // i, at d = 0, is part of its own mean and fit
           Fit A;
           Rhs B;
           A(0, 0) = m[0] + self;
@@ -137,14 +113,17 @@ double velocity_noise_beyond_linear(const Simulation<D>& sim) {
             for (int b = 0; b < D; ++b) A(1 + a, 1 + b) = m[second_moment + a * D + b];
             for (int c = 0; c < D; ++c) B(1 + a, c) = m[velocity_moment + c * D + a];
           }
+          const Vec<D> mean = B.row(0).transpose() / A(0, 0);
           const Eigen::LDLT<Fit> solver(A);
-          Vec<D> reference = B.row(0).transpose() / A(0, 0);  // the mean, where the fit is undetermined
-          if (solver.info() == Eigen::Success && solver.rcond() > 1e-6)
-            reference = solver.solve(B).row(0).transpose();
-          noise += 0.5 * p.mass[i] * (p.velocity[i] - reference).squaredNorm();
+          const Vec<D> fit =
+              solver.info() == Eigen::Success && solver.rcond() > 1e-6 ? Vec<D>(solver.solve(B).row(0).transpose()) : mean;
+          noise.about_mean += 0.5 * p.mass[i] * (p.velocity[i] - mean).squaredNorm();
+          noise.beyond_linear += 0.5 * p.mass[i] * (p.velocity[i] - fit).squaredNorm();
         });
     return noise;
-  }, [](double a, double b) { return a + b; });
+  }, [](const VelocityNoise& a, const VelocityNoise& b) {
+    return VelocityNoise{a.about_mean + b.about_mean, a.beyond_linear + b.beyond_linear};
+  });
 }
 
 template <int D>
@@ -240,8 +219,7 @@ double nearest_fluid_pair2(const Simulation<D>& sim) {
 
 #define SPH_INSTANTIATE(D)                                       \
   template Energy energy<D>(const Simulation<D>&);               \
-  template double velocity_noise<D>(const Simulation<D>&);       \
-  template double velocity_noise_beyond_linear<D>(const Simulation<D>&); \
+  template VelocityNoise velocity_noise<D>(const Simulation<D>&); \
   template double clumped_fraction<D>(const Simulation<D>&);     \
   template double fluid_pairs_within<D>(const Simulation<D>&, Segment, double); \
   template double nearest_fluid_pair2<D>(const Simulation<D>&);  \

@@ -28,22 +28,23 @@ template <int D>
 double fluid_mass(const Particles<D>& p);
 
 // Kinetic energy of the particle-scale velocity noise, Σ_i ½ m_i |v_i − ṽ_i|² over the fluid (J),
-// ṽ_i the mean velocity of i and its fluid neighbours within the pressure kernel's support,
-// weighted by m_j W(r_ij) on a cubic B-spline of the same support. A smooth (linear) flow has
-// none in the bulk; motion that SPH cannot resolve (particles jostling about their neighbours'
-// mean) is counted here. It is part of the kinetic energy, not dissipated, and it spreads nothing.
+// by two references ṽ_i, from one loop over the pairs: weights m_j W(r_ij) on a cubic B-spline of
+// the pressure kernel's support, over i and its fluid neighbours. Motion that SPH cannot resolve
+// (particles jostling about their neighbours) is counted; it is part of the kinetic energy, not
+// dissipated, and it spreads nothing.
+//  - about_mean: ṽ_i the weighted mean velocity. A linear flow has none in the bulk, but within
+//    2h of a free surface the mean misses v_i by ∇v times the neighbourhood's centroid offset (up
+//    to h): a resolved gradient, which the mean counts as noise in a thin sheet.
+//  - beyond_linear: ṽ_i the value at x_i of the weighted least-squares linear fit a + B (x − x_i):
+//    every linear flow has none. The fit's 1 + D parameters absorb some noise too (about
+//    (1 + D)/N_eff of white noise over N_eff weighted neighbours, more in a sheet a few particles
+//    thick). Where the neighbours do not span D dimensions (a line of particles, an isolated
+//    pair) the fit is undetermined and the mean is used.
+struct VelocityNoise {
+  double about_mean = 0.0, beyond_linear = 0.0;
+};
 template <int D>
-double velocity_noise(const Simulation<D>& sim);
-
-// The same with ṽ_i the value at x_i of the weighted least-squares linear fit a + B (x − x_i) to
-// the velocities of i and its neighbours: every linear flow has none, also within 2h of a free
-// surface, where the mean alone misses v_i by ∇v times the neighbourhood's centroid offset (up
-// to h), a resolved gradient the mean counts as noise in a thin sheet. The fit's 1 + D
-// parameters absorb some noise too (about (1 + D)/N_eff of white noise over N_eff weighted
-// neighbours, more in a sheet a few particles thick). Where the neighbours do not span D
-// dimensions (a line of particles, an isolated pair) the fit is undetermined and the mean is used.
-template <int D>
-double velocity_noise_beyond_linear(const Simulation<D>& sim);
+VelocityNoise velocity_noise(const Simulation<D>& sim);
 
 // The fraction of fluid particles with a fluid neighbour closer than dx/2 (clumped: one close
 // pair is a collision, many are the pairing instability), and the fraction whose Tait pressure

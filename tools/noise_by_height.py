@@ -4,10 +4,10 @@ prints, per frame and per band of height above the wall's top particles (in dx),
 fluid particles, the band's share of the fluid's noise, the vertical part of it, the rms noise
 speed and the mean speed along the wall; then the same shares for the spreading sheet (where the
 fluid column, in rings of dx about the vertical axis through the origin, is under SHEET dx
-high), the body's lowest SHEET − 1 dx and the body above. The noise is engine::velocity_noise_beyond_linear's:
-v_i minus the value at x_i of the m W-weighted least-squares linear fit to the velocities of i
-and its fluid neighbours, W the cubic B-spline of support SUPPORT (the pressure kernel's, 2h for
-the modified quintic). Percentages of the fluid's kinetic energy in the frame.
+high), the body's lowest SHEET − 1 dx and the body above. The noise is engine::velocity_noise's
+beyond_linear: v_i minus the value at x_i of the m W-weighted least-squares linear fit to the
+velocities of i and its fluid neighbours, W the cubic B-spline of support SUPPORT (the pressure
+kernel's, 2h for the modified quintic). Percentages of the fluid's kinetic energy in the frame.
 
     tools/noise_by_height.py DX SUPPORT out/impact/frames/frame_00013.vtp [...]
 
@@ -20,7 +20,6 @@ from vtk_frames import load
 
 FLUID = 0  # engine::Kind::Fluid
 SHEET = 6  # dx: a column lower than this is the spreading sheet
-
 
 
 def cubic_spline(q):

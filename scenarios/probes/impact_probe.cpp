@@ -43,11 +43,12 @@ void ImpactProbe<D>::sample(const engine::Simulation<D>& sim) {
   if (rows_.empty()) initial_total_ = e.total(), initial_cohesion_ = e.cohesion;
   const engine::Vec<D> com = engine::fluid_centre_of_mass(p);
   const engine::Vec<D> com_velocity = engine::fluid_momentum(p) / engine::fluid_mass(p);
+  const engine::VelocityNoise noise = engine::velocity_noise(sim);
   rows_.push_back({t, phi, phi_extent, phi_spread, contact, com[D - 1] - config_.contact.wall_surface, com_velocity[D - 1],
-                   e.kinetic, engine::velocity_noise(sim),
+                   e.kinetic, noise.about_mean,
                    e.cohesion - initial_cohesion_ + config_.initial_surface_energy, e.internal, e.wall_internal,
                    e.gravity, initial_total_ - e.total(), engine::clumped_fraction(sim), engine::tension_fraction(sim),
-                   engine::velocity_noise_beyond_linear(sim)});
+                   noise.beyond_linear});
 
   if (contact > 0) {
     if (!contact_start_) contact_start_ = t;

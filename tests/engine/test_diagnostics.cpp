@@ -1,5 +1,6 @@
-// engine::velocity_noise and velocity_noise_beyond_linear (engine/diagnostics.cpp): the kinetic
-// energy of particle-scale velocity noise, on a drop at rest given chosen velocity fields.
+// engine::velocity_noise (engine/diagnostics.cpp): the kinetic energy of particle-scale velocity
+// noise about the neighbours' mean and beyond a local linear fit, on a drop at rest given chosen
+// velocity fields.
 #include <doctest/doctest.h>
 
 #include "engine/diagnostics.hpp"
@@ -21,7 +22,7 @@ engine::Simulation<D> drop_with(Field&& field) {
 template <int D, class Field>
 std::pair<double, double> noise_and_kinetic(Field&& field) {
   const auto sim = drop_with<D>(field);
-  return {engine::velocity_noise(sim), engine::energy(sim).kinetic};
+  return {engine::velocity_noise(sim).about_mean, engine::energy(sim).kinetic};
 }
 }  // namespace
 
@@ -72,7 +73,7 @@ TEST_CASE_TEMPLATE("velocity noise beyond a linear fit: none in any linear flow,
   };
   const auto sim = drop_with<D>(linear);
   const double kinetic = engine::energy(sim).kinetic;
-  const double mean_noise = engine::velocity_noise(sim), fit_noise = engine::velocity_noise_beyond_linear(sim);
+  const auto [mean_noise, fit_noise] = engine::velocity_noise(sim);
   MESSAGE("linear flow: noise / kinetic about the mean " << mean_noise / kinetic << ", about the fit "
                                                          << fit_noise / kinetic);
   CHECK(mean_noise > 1e-4 * kinetic);  // the mean's surface bias, which the fit removes
@@ -84,7 +85,7 @@ TEST_CASE_TEMPLATE("velocity noise beyond a linear fit: none in any linear flow,
   const V u = V::Constant(0.3);
   const auto noisy = drop_with<D>([&](const V&, std::uint32_t id) { return id % 2 ? u : V(-u); });
   const double noisy_kinetic = engine::energy(noisy).kinetic;
-  const double noisy_fit = engine::velocity_noise_beyond_linear(noisy), noisy_mean = engine::velocity_noise(noisy);
+  const auto [noisy_mean, noisy_fit] = engine::velocity_noise(noisy);
   MESSAGE("random ±u: noise / kinetic about the fit " << noisy_fit / noisy_kinetic << ", about the mean "
                                                       << noisy_mean / noisy_kinetic);
   CHECK(noisy_fit > 0.6 * noisy_kinetic);
