@@ -35,7 +35,7 @@ struct UserFolder {
 }  // namespace
 
 TEST_CASE("the shipped tension table gives the calibrated ratios of data/calibrations/") {
-  CHECK(scenarios::calibration_ratio(key3) == 1.357340);
+  CHECK(scenarios::calibration_ratio(key3) == 1.421454);
   CHECK(scenarios::calibration_ratio(key2) == 1.428043);
   CHECK_FALSE(scenarios::calibration_ratio({3, kernels::KernelKind::Cubic, 2.0, 1.8}).has_value());
 }

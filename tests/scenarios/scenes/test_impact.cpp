@@ -21,7 +21,10 @@
 // → 0% in 3D), noise peak 1.9% → 2.4% (2D), 3.3% → 4.3% (3D) of the kinetic energy at contact;
 // 2D φ_max 1.6039 → 1.6890 (+5.3%) at 3.10 → 3.55 ms, 1690 → 1695 steps; 3D φ_max 1.3558 →
 // 1.3378 (−1.3%) at 3.00 ms, 547 → 548 steps. With delta_sph_memory = 0 both runs give the former
-// values and checksums to the bit.
+// values and checksums to the bit. The 3D cohesion k was recalibrated under these numerics (× 1.357
+// → × 1.421 the continuum k, +4.7%: data/calibrations/, docs/surface-tension.md), which raises σ by as
+// much and so lowers the 3D run's Weber number: 3D φ_max 1.3378 → 1.3255 (−0.9%) at 3.00 → 2.85 ms,
+// 548 steps as before, noise peak 4.26% → 4.26%; the 2D values do not move (2D k is not recalibrated).
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -68,8 +71,8 @@ TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3378357970304795, 2.9998214218286465, 548, "d7e779c2cf681e73", 1.4235157486095578,
-                 0.04256122578586223, 0.032247954137266235});
+  check_pins(s, {1.3255089455751623, 2.847354392138855, 548, "9aca9120200d7dec", 1.419330646720498,
+                 0.04261416433106826, 0.03241270789546459});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
