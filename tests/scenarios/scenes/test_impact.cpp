@@ -24,7 +24,7 @@
 // values and checksums to the bit. The 3D cohesion k was recalibrated under these numerics (× 1.357
 // → × 1.421 the continuum k, +4.7%: data/calibrations/, docs/surface-tension.md), which raises σ by as
 // much and so lowers the 3D run's Weber number: 3D φ_max 1.3378 → 1.3255 (−0.9%) at 3.00 → 2.85 ms,
-// 548 steps as before, noise peak 4.26% → 4.26%; the 2D values do not move (2D k is not recalibrated).
+// 548 steps as before, noise peak 0.04256 → 0.04261; the 2D values do not move (2D k is not recalibrated).
 #include <doctest/doctest.h>
 
 #include <fstream>
