@@ -65,6 +65,27 @@ void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::sp
   }
 }
 
+// v and δ-SPH's renormalised density gradient ⟨∇ρ⟩ in one record (v_0 … v_{D−1}, ⟨∇ρ⟩_0 …,
+// zero padding; the gradient zero where δ-SPH does not compute it): j's remaining fields in the
+// momentum equation's loop, beside its PairState, read with one load a lane instead of 2D
+// gathers. 32 bytes in 2D, 64 in 3D.
+template <int D>
+using PairMotion = std::array<double, D == 2 ? 4 : 8>;
+
+// `gradient` empty: the record's gradient stays zero.
+template <int D>
+void pack_pair_motion(IndexRange range, std::span<const Vec<D>> velocity, std::span<const Vec<D>> gradient,
+                      std::span<PairMotion<D>> out) {
+  for (std::size_t i = range.begin; i < range.end; ++i) {
+    PairMotion<D> record{};
+    for (int d = 0; d < D; ++d) {
+      record[static_cast<std::size_t>(d)] = velocity[i][d];
+      if (!gradient.empty()) record[static_cast<std::size_t>(D + d)] = gradient[i][d];
+    }
+    out[i] = record;
+  }
+}
+
 // One batch of i's neighbours.
 template <int D>
 struct Pairs {
@@ -81,6 +102,11 @@ struct Pairs {
   Batch diffused_density_j;  // what δ-SPH diffuses (ρ_j or ρ_j − ρ̄_j): the same
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
+  // j's fields from a second set of records (PairMotion): one load a lane, transposed.
+  template <std::size_t N>
+  std::array<Batch, N> gather(std::span<const std::array<double, N>> records) const {
+    return kernels::gather_records(records.data(), j.data());
+  }
   BatchVec<D> gather(std::span<const Vec<D>> field) const {
     BatchVec<D> v;
     for (int d = 0; d < D; ++d) v[d] = kernels::gather(field.data()->data() + d, j.data(), D);

@@ -271,10 +271,14 @@ void Simulation<D>::build_graph() {
     auto diffusion = [=, this] {
       if (!diffusion_on) return DiffusionPart<D>{};
       return DiffusionPart<D>{{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity, model_.eta2()},
-                              renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient)
-                                           : std::span<const Vec<D>>(),
-                              derivatives_.diffusion_rate};
+                              renormalised, derivatives_.diffusion_rate};
     };
+    // v and ⟨∇ρ⟩ packed, one record a particle, for the fluid-force loop (engine/pair_loop.hpp).
+    pair_motion_.resize(n);
+    graph_.add("pair_motion", [=, this] {
+      const auto gradient = renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient) : std::span<const Vec<D>>();
+      for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, gradient, pair_motion_); });
+    }, {.reads = {"velocity", "density_gradient"}, .writes = {"pair_motion"}});
 
     if (model_.needs_tension_density()) {
       graph_.add("tension_density", [=, this] {
@@ -291,13 +295,13 @@ void Simulation<D>::build_graph() {
     graph_.add("fluid_forces", [=, this] {
       const DiffusionPart<D> diffusion_part = diffusion();
       for_blocks(n, [&](IndexRange r) {
-        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, pair_state_, particles_.velocity,
+        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, pair_state_, pair_motion_,
                         particles_.pressure, derivatives_.tension_over_density2, diffusion_part,
                         derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner);
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
       if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
-    }, {.reads = {"list", "kind", "pair_state", "velocity", "pressure", "tension_over_density2", "density_gradient"},
+    }, {.reads = {"list", "kind", "pair_state", "pair_motion", "pressure", "tension_over_density2"},
         .writes = {"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"}});
     if (diffusion_on && !kdk) {  // Verlet integrates the rate: add the diffusion to it
       graph_.add("add_density_diffusion", [=, this] {
@@ -495,6 +499,7 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"pressure", {bytes(p.pressure)}},
           {"position_mass", {bytes(position_mass_)}},
           {"pair_state", {bytes(pair_state_)}},
+          {"pair_motion", {bytes(pair_motion_)}},
           {"tension_density", {bytes(p.tension_density)}},
           {"density_mean", {bytes(p.density_mean)}},
           {"density_rate", {bytes(d.density_rate)}},

@@ -98,6 +98,7 @@ class Simulation {
   FixedPointSum<D> cohesion_sums_;   // the cohesion stage's once-per-pair sums
   std::vector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
   std::vector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
+  std::vector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for the force loop
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;

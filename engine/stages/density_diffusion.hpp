@@ -37,11 +37,12 @@ struct DensityDiffusion {
 };
 
 // Where the fluid-force stage writes D_i: nowhere (δ-SPH off) when `rate` is empty; ψ_ij in
-// Fourtakas's form when `gradient` is empty, in Antuono's with the renormalised gradients otherwise.
+// Fourtakas's form unless `renormalised`, in Antuono's with the renormalised gradients (which the
+// stage reads from its PairMotion records) otherwise.
 template <int D>
 struct DiffusionPart {
   DensityDiffusion model{};
-  std::span<const Vec<D>> gradient;
+  bool renormalised = false;
   std::span<double> rate;
 };
 
@@ -52,23 +53,25 @@ template <int D, class F>
 decltype(auto) with_diffusion_form(const DiffusionPart<D>& part, F&& f) {
   using C = DiffusionTerm;
   if (part.rate.empty()) return f(std::integral_constant<C, C::Off>{});
-  if (part.gradient.empty()) return f(std::integral_constant<C, C::Fourtakas>{});
+  if (!part.renormalised) return f(std::integral_constant<C, C::Fourtakas>{});
   return f(std::integral_constant<C, C::Antuono>{});
 }
 
 // One batch's term of D_i / (2 δ h c0), −V_j ψ_ij F r²/(r² + η²), as a one-part tuple to append
 // to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r. ψ_ij is
-// taken of the diffused density (ρ, or ρ − ρ̄ with a memory: p.diffused_density_j and i's).
+// taken of the diffused density (ρ, or ρ − ρ̄ with a memory: p.diffused_density_j and i's);
+// Antuono's form reads the gradients ⟨∇ρ⟩_j and ⟨∇ρ⟩_i.
 template <DiffusionTerm Form, int D>
 inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, const Batch& mass_j,
-                           const Batch& density_j, double diffused_density_i) {
+                           const Batch& density_j, double diffused_density_i, const BatchVec<D>& gradient_j,
+                           const Vec<D>& gradient_i) {
   if constexpr (Form == DiffusionTerm::Off) {
     return std::tuple<>{};
   } else {
     Batch psi = p.diffused_density_j - diffused_density_i;
     if constexpr (Form == DiffusionTerm::Antuono) {  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji, with x_ji = −x_ij
-      BatchVec<D> gradient_sum = p.gather(part.gradient);
-      gradient_sum += BatchVec<D>(part.gradient[p.i]);
+      BatchVec<D> gradient_sum = gradient_j;
+      gradient_sum += BatchVec<D>(gradient_i);
       psi += 0.5 * gradient_sum.dot(p.xij);
     } else {
       psi -= part.model.hydrostatic() * p.xij[D - 1];

@@ -11,17 +11,33 @@ namespace sph::engine {
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
-                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const Vec<D>> velocity,
+                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                   std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
                   std::span<double> nearest_fluid_partner) {
   const auto density = [&](std::size_t i) { return state[i][D + 1]; };
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
   const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
+  // j's velocity and ⟨∇ρ⟩ from its PairMotion record; i's as vectors.
+  struct Motion {
+    BatchVec<D> velocity_j, gradient_j;
+    Vec<D> velocity_i, gradient_i;
+  };
+  const auto motion_of = [&](const Pairs<D>& p) {
+    const auto fields = p.gather(motion);
+    Motion m;
+    for (int d = 0; d < D; ++d) {
+      const auto f = static_cast<std::size_t>(d);
+      m.velocity_j[d] = fields[f], m.gradient_j[d] = fields[f + D];
+      m.velocity_i[d] = motion[p.i][f], m.gradient_i[d] = motion[p.i][f + D];
+    }
+    return m;
+  };
   // Everything but the pressure: viscosity, and the artificial stress where it is on.
-  const auto other_terms = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j, const Batch& density_j) {
+  const auto other_terms = [&](const Pairs<D>& p, const Motion& m, const Batch& F, const Batch& mass_j,
+                               const Batch& density_j) {
     const std::size_t i = p.i;
-    const BatchVec<D> vij = BatchVec<D>(velocity[i]) - p.gather(velocity);
+    const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
     BatchVec<D> a;
     if (stress.epsilon > 0) {
       const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
@@ -46,10 +62,12 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           range, list, Segment::FluidNear, W.support(), state, fluid,
           [&](const Pairs<D>& p) {
             const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
+            const Motion m = motion_of(p);
             BatchVec<D> a = sum_form(p, F, mass_j);
-            a += other_terms(p, F, mass_j, density_j);
+            a += other_terms(p, m, F, mass_j, density_j);
             return std::tuple_cat(std::tuple{a, Smallest{p.r}},
-                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[p.i][D + 3]));
+                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[p.i][D + 3],
+                                                       m.gradient_j, m.gradient_i));
           },
           [&](std::size_t i, const auto& sums) {
             acceleration[i] = std::get<0>(sums);
@@ -64,11 +82,13 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
         [&](const Pairs<D>& p) {
           const std::size_t i = p.i;
           const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
+          const Motion m = motion_of(p);
           const BatchVec<D> difference =
               (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
-          return std::tuple_cat(std::tuple{other_terms(p, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
+          return std::tuple_cat(std::tuple{other_terms(p, m, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
                                            mass_j / density_j * W.W(p.r), Smallest{p.r}},
-                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[i][D + 3]));
+                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[i][D + 3],
+                                                     m.gradient_j, m.gradient_i));
         },
         [&](std::size_t i, const auto& sums) {
           const auto& [others, sum, difference] = std::tie(std::get<0>(sums), std::get<1>(sums), std::get<2>(sums));
@@ -85,7 +105,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
   template void fluid_forces<D, K>(IndexRange, const NeighbourList&, const K&,                  \
                                    const ViscosityModel&, const ArtificialStress&,              \
                                    const TensileControl&, std::span<const Kind>,                 \
-                                   std::span<const PairState>, std::span<const Vec<D>>,          \
+                                   std::span<const PairState>, std::span<const PairMotion<D>>,   \
                                    std::span<const double>, std::span<const double>,            \
                                    const DiffusionPart<D>&, std::span<Vec<D>>, std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)

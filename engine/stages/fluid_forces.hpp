@@ -5,7 +5,8 @@
 // zero) and, from the same pairs, each fluid particle's nearest fluid partner within the kernel's
 // support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp), and,
 // where δ-SPH is on, each fluid particle's density diffusion rate D_i over the same pairs
-// (stages/density_diffusion.hpp). x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState).
+// (stages/density_diffusion.hpp). x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState),
+// v and ⟨∇ρ⟩ too (PairMotion).
 #include <span>
 
 #include "density_diffusion.hpp"
@@ -41,7 +42,7 @@ struct TensileControl {
 template <int D, class Kernel>
 void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   const ViscosityModel& viscosity, const ArtificialStress& stress, const TensileControl& control,
-                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const Vec<D>> velocity,
+                  std::span<const Kind> kind, std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                   std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
                   std::span<double> nearest_fluid_partner);

@@ -1,5 +1,6 @@
 #pragma once
-// Stage inputs packed as the engine packs them each step (engine/pair_loop.hpp, PairState).
+// Stage inputs packed as the engine packs them each step (engine/pair_loop.hpp, PairState and
+// PairMotion).
 #include <vector>
 
 #include "engine/pair_loop.hpp"
@@ -14,6 +15,14 @@ std::vector<engine::PairState> pair_state(const std::vector<engine::Vec<D>>& x, 
   std::vector<engine::PairState> state(x.size());
   engine::pack_pair_state<D>({0, x.size()}, x, mass, density, pressure_over_density2, density_mean, state);
   return state;
+}
+
+template <int D>
+std::vector<engine::PairMotion<D>> pair_motion(const std::vector<engine::Vec<D>>& velocity,
+                                               std::span<const engine::Vec<D>> gradient = {}) {
+  std::vector<engine::PairMotion<D>> motion(velocity.size());
+  engine::pack_pair_motion<D>({0, velocity.size()}, velocity, gradient, motion);
+  return motion;
 }
 
 }  // namespace sph::test
