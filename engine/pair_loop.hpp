@@ -3,7 +3,8 @@
 // atomics, no write to j; exchange_pairs below builds the once-per-pair form on it), so the
 // result does not depend on how the range was split between threads. It takes i's neighbour-list
 // segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with j's other fields from
-// PositionMass or PairState records, one load a lane), r² and the support test lane by lane,
+// PositionMass or PairState records, one load a lane; a term may read a second record, such as
+// PairMotion, the same way), r² and the support test lane by lane,
 // |x_ij| and 1/|x_ij| from one Newton reciprocal square root (no sqrt, no division), and the term
 // evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
 // added in a fixed order at the end, so the sum is the same on every instruction set and thread
