@@ -25,19 +25,19 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   // the points, not on which thread builds it).
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     auto& found = workspace.found.local();
-    auto& group = workspace.groups.local();
+    auto& wide_only = workspace.wide_only.local();
     auto& blk = local[b];
     const std::size_t first = b * block_size, last = std::min(n, first + block_size);
     blk.rows.resize(last - first);
     blk.index.clear();
     for (std::size_t i = first; i < last; ++i) {
       auto& row = blk.rows[i - first];
-      row.begin = row.fluid_begin = row.wide_begin = row.end = row.upper_begin = row.upper_end = blk.index.size();
+      row.begin = row.fluid_begin = row.wide_begin = row.end = blk.index.size();
       if (kind[i] == Kind::Removed) continue;
       // A fluid row: its wall partners within the narrow radius, then its fluid partners out to
       // the wide one, each in the search's order (the order a query among all points gives them).
       // A wall row: its fluid partners within the narrow radius.
-      for (auto& g : group) g.clear();
+      wide_only.clear();
       const bool fluid_row = kind[i] == Kind::Fluid, wide_row = fluid_row && wide_radius > narrow_radius;
       if (fluid_row) {
         found.clear();
@@ -47,20 +47,13 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       }
       found.clear();
       search.neighbours(i, wide_row ? query_radius : narrow_radius, found, Among::Fluid);
-      for (const auto& [j, d2] : found) {
-        const bool near = d2 < narrow2;
-        group[near ? (j > i ? 1 : 0) : (j > i ? 2 : 3)].push_back(j);
-      }
-      const auto append = [&](const std::vector<std::uint32_t>& g) { blk.index.insert(blk.index.end(), g.begin(), g.end()); };
       row.fluid_begin = blk.index.size();
-      append(group[0]);
-      row.upper_begin = blk.index.size();
-      append(group[1]);
+      for (const auto& [j, d2] : found) {
+        if (d2 < narrow2) blk.index.push_back(j);
+        else wide_only.push_back(j);
+      }
       row.wide_begin = blk.index.size();
-      append(group[2]);
-      row.upper_end = blk.index.size();
-      append(group[3]);
-      if (!fluid_row) row.upper_begin = row.upper_end = row.wide_begin;
+      blk.index.insert(blk.index.end(), wide_only.begin(), wide_only.end());
       row.end = blk.index.size();
     }
   });
@@ -76,8 +69,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
     std::copy(local[b].index.begin(), local[b].index.end(), out.index.begin() + static_cast<std::ptrdiff_t>(base));
     for (std::size_t k = 0; k < local[b].rows.size(); ++k) {
       auto r = local[b].rows[k];
-      out.rows[b * block_size + k] = {r.begin + base,       r.fluid_begin + base, r.wide_begin + base,
-                                      r.end + base,         r.upper_begin + base, r.upper_end + base};
+      out.rows[b * block_size + k] = {r.begin + base, r.fluid_begin + base, r.wide_begin + base, r.end + base};
     }
   });
 }

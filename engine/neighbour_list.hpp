@@ -6,17 +6,14 @@
 //   fluid i:  [ wall j, r < narrow ) [ fluid j, r < narrow ) [ fluid j, narrow ≤ r < wide )
 //   wall  i:                         [ fluid j, r < narrow )
 //
-// Within a fluid row the fluid partners are ordered so that those with j > i are contiguous:
-//   [ near, j < i )[ near, j > i )[ wide, j > i )[ wide, j < i )
-// so that a pair term evaluated once per pair (pair_loop.hpp, exchange_pairs) reads the half
-// list [ j > i ) as one segment, while the near and the wide segments stay whole.
+// Within each segment the partners come in the search's order. (The once-per-pair cohesion
+// runs on a cluster list instead: cluster_list.hpp.)
 //
 // Wall–wall pairs are absent: wall particles do not move, so they add nothing to each other's
 // density rate, and cohesion (the wide cut-off) acts between fluid particles only (MODEL.md fact 2).
 // The radii include the skin; stages still test the kernel support.
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,13 +28,11 @@ enum class Segment {
   FluidNear,  // fluid neighbours within the narrow radius (continuity, pressure, viscosity)
   Near,       // both of the above
   FluidWide,  // fluid neighbours within the wide radius (cohesion, tension density); fluid rows only
-  FluidWideUpper,  // the FluidWide neighbours with j > i: each fluid pair once; fluid rows only
 };
 
 struct NeighbourList {
   struct Row {
     std::uint64_t begin, fluid_begin, wide_begin, end;
-    std::uint64_t upper_begin = 0, upper_end = 0;  // the entries with j > i, within [fluid_begin, end)
   };
   std::vector<Row> rows;
   std::vector<std::uint32_t> index;
@@ -48,7 +43,6 @@ struct NeighbourList {
       case Segment::WallNear: return {index.data() + r.begin, index.data() + r.fluid_begin};
       case Segment::FluidNear: return {index.data() + r.fluid_begin, index.data() + r.wide_begin};
       case Segment::Near: return {index.data() + r.begin, index.data() + r.wide_begin};
-      case Segment::FluidWideUpper: return {index.data() + r.upper_begin, index.data() + r.upper_end};
       case Segment::FluidWide: break;
     }
     return {index.data() + r.fluid_begin, index.data() + r.end};
@@ -68,9 +62,9 @@ struct NeighbourListWorkspace {
   std::vector<Block> blocks;
   std::vector<std::uint64_t> block_offset;
   tbb::enumerable_thread_specific<std::vector<Neighbour>> found;
-  // A fluid row's fluid partners sorted into its four groups (near j < i, near j > i, wide j > i,
-  // wide j < i) in one pass over the query's results.
-  tbb::enumerable_thread_specific<std::array<std::vector<std::uint32_t>, 4>> groups;
+  // A fluid row's wide-only partners, set aside in the pass over the query's results that
+  // appends the near ones.
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wide_only;
 };
 
 // Builds `out` from `search` (already built over `x` and `kind`): narrow_radius serves the pressure kernel,

@@ -1,7 +1,8 @@
 #pragma once
-// The one neighbour loop every pairwise stage runs on. It gathers into particle i only (no
-// atomics, no write to j; exchange_pairs below builds the once-per-pair form on it), so the
-// result does not depend on how the range was split between threads. It takes i's neighbour-list
+// The one neighbour loop every pairwise stage on the neighbour list runs on (the once-per-pair
+// cohesion runs on the cluster list instead: cluster_loop.hpp). It gathers into particle i only
+// (no atomics, no write to j), so the result does not depend on how the range was split between
+// threads. It takes i's neighbour-list
 // segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with j's other fields from
 // PositionMass or PairState records, one load a lane; a term may read a second record, such as
 // PairMotion, the same way), r² and the support test lane by lane,
@@ -25,7 +26,6 @@
 #include <utility>
 
 #include "batch_vec.hpp"
-#include "fixed_point_sum.hpp"
 #include "neighbour_list.hpp"
 
 namespace sph::engine {
@@ -251,31 +251,11 @@ inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment se
   pair_batches<D>(range, list, segment, support, x, active, term, finish);
 }
 
-// The same loop once per pair, for a term whose two halves are known together (an
-// attraction: f_ji follows from f_ij). Over i's partners j > i only (`upper`, the half segment
-// of neighbour_list.hpp) the term returns {to i, to j}; i's part is summed in the batch order of
-// gather_pairs, j's part is scattered, and both land in `sums` (fixed point, so the result does
-// not depend on which thread adds what, or in which order). Collect `sums` after every range has
-// run. Half the pairs of the full list, for one scattered add per pair.
-template <int D, class Active, class Term>
-[[gnu::flatten]] inline void exchange_pairs(IndexRange range, const NeighbourList& list, Segment upper, double support,
-                                            std::span<const PositionMass> x, Active&& active, Term&& term,
-                                            FixedPointSum<D>& sums) {
-  auto& part = sums.local();
-  gather_pairs<D>(
-      range, list, upper, support, x, active,
-      [&](const Pairs<D>& p) {
-        const auto [to_i, to_j] = term(p);
-        sums.scatter(part, p.j, p.inside, to_j);
-        return to_i;
-      },
-      [&](std::size_t i, const Vec<D>& to_i) { sums.add(part, i, to_i); });
-}
-
 // dW(r)/r, the factor that turns x_ij into ∇_i W_ij. Coincident particles (r = 0, x_ij = 0)
 // get a finite factor (r is floored) times a zero vector, hence no force, instead of 0/0.
-template <class Kernel, int D>
-inline Batch gradient_factor(const Kernel& W, const Pairs<D>& p) {
+// `p` is a batch's frame: Pairs here, ClusterPairs in cluster_loop.hpp.
+template <class Kernel, class Frame>
+inline Batch gradient_factor(const Kernel& W, const Frame& p) {
   return W.dW(p.r) * p.inverse_r;
 }
 

@@ -14,10 +14,17 @@ namespace sph::engine {
 // within L2 while leaving enough blocks for load balance.
 inline constexpr std::size_t block_particles = 128;
 
+// Clusters (cluster_list.hpp, up to 8 particles each) per block of a loop over clusters.
+inline constexpr std::size_t block_clusters = 16;
+
+template <class Stage>
+void for_blocks(std::size_t n, std::size_t grain, Stage&& stage) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { stage(IndexRange{r.begin(), r.end()}); });
+}
 template <class Stage>
 void for_blocks(std::size_t n, Stage&& stage) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, block_particles),
-                    [&](const tbb::blocked_range<std::size_t>& r) { stage(IndexRange{r.begin(), r.end()}); });
+  for_blocks(n, block_particles, stage);
 }
 
 template <class T, class Body, class Join>

@@ -2,6 +2,8 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "parallel.hpp"
@@ -41,7 +43,15 @@ Simulation<D>::Simulation(Particles<D> particles, const Model& model)
     : particles_(std::move(particles)), model_(model),
       rebuild_({model.narrow_support(), model.wide_support(), model.skin, model.search}) {
   derivatives_.resize(particles_.size());
+  const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
+  clustered_cohesion_ = model_.cohesion && model_.cohesion_form != CohesionForm::General && !routed_tension;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.kind[i] == Kind::Fluid) {
+      cluster_edge_ = std::pow(8.0 * particles_.mass[i] / model_.rho0, 1.0 / D);
+      break;
+    }
   rebuild_.update(particles_, list_, true);  // probes may read the list before the first step
+  build_clusters();
   force_rebuild_ = false;
   pair_kernel_valid_ = false;
   build_graph();
@@ -49,6 +59,13 @@ Simulation<D>::Simulation(Particles<D> particles, const Model& model)
 
 template <int D>
 Simulation<D>::~Simulation() = default;
+
+template <int D>
+void Simulation<D>::build_clusters() {
+  if (clustered_cohesion_)
+    build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, model_.wide_support() + model_.skin, clusters_,
+                          cluster_workspace_);
+}
 
 template <int D>
 void Simulation<D>::step() {
@@ -64,6 +81,8 @@ void Simulation<D>::save(io::BinaryWriter& out) const {
   particles_.for_each_field([&](const auto& field) { out.put(field); });
   const_cast<Derivatives<D>&>(derivatives_).for_each_array([&](const auto& array) { out.put(array); });
   out.put(list_.rows), out.put(list_.index);
+  out.put(clusters_.member), out.put(clusters_.count), out.put(clusters_.row), out.put(clusters_.partner);
+  out.put(clusters_.most_pairs);
   rebuild_.save(out);
   out.put(pair_kernel_), out.put(pair_kernel_valid_);
   out.put(model_.wall_viscosity), out.put(time_), out.put(steps_), out.put(last_step_), out.put(limit_counts_);
@@ -78,6 +97,8 @@ void Simulation<D>::load(io::BinaryReader& in) {
   if (particles_.size() != n || derivatives_.acceleration.size() != n)
     throw std::runtime_error("checkpoint holds another number of particles than the scene");
   in.get(list_.rows), in.get(list_.index);
+  in.get(clusters_.member), in.get(clusters_.count), in.get(clusters_.row), in.get(clusters_.partner);
+  in.get(clusters_.most_pairs);
   rebuild_.load(in);
   in.get(pair_kernel_), in.get(pair_kernel_valid_);
   in.get(model_.wall_viscosity), in.get(time_), in.get(steps_), in.get(last_step_), in.get(limit_counts_);
@@ -174,23 +195,32 @@ void Simulation<D>::build_graph() {
     // A rebuild sorts the particles, so it rewrites every particle field.
     graph_.add("neighbours", [=, this] {
       if (rebuild_.update(particles_, list_, force_rebuild_)) {
+        build_clusters();
         force_rebuild_ = false;
         pair_kernel_valid_ = false;
       }
     }, {.reads = {"position", "rebuild_request"},
-        .writes = particle_fields + Fields{"list", "pair_kernel", "rebuild_request"}});
+        .writes = particle_fields + Fields{"list", "clusters", "pair_kernel", "rebuild_request"}});
 
-    // x and m packed, one 32-byte record a particle, for the density drift and the once-per-pair
-    // cohesion, whose batches then load each lane's x_j and m_j at once (engine/pair_loop.hpp).
+    // x and m packed, one 32-byte record a particle, for the density drift, whose batches then
+    // load each lane's x_j and m_j at once (engine/pair_loop.hpp).
     const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
-    const bool cohesion_once = model_.cohesion && model_.cohesion_form != CohesionForm::General && !routed_tension;
-    if (kdk || cohesion_once) {
+    if (kdk) {
       position_mass_.resize(n);
       graph_.add("position_mass", [=, this] {
         for_blocks(n, [&](IndexRange r) {
           pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
         });
       }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
+    }
+    // x and m of each cluster as batches, for the once-per-pair cohesion (engine/cluster_loop.hpp).
+    if (clustered_cohesion_) {
+      graph_.add("cluster_records", [=, this] {
+        cluster_records_.resize(clusters_.clusters());
+        for_blocks(clusters_.clusters(), block_clusters, [&](IndexRange r) {
+          pack_cluster_records<D>(r, clusters_, particles_.position, particles_.mass, cluster_records_);
+        });
+      }, {.reads = {"position", "mass", "clusters"}, .writes = {"cluster_records"}});
     }
 
     // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
@@ -366,15 +396,20 @@ void Simulation<D>::build_graph() {
           });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
         }, {.reads = reads, .writes = {"cohesion_acceleration"}});
-      } else {  // each pair once (stages/cohesion.hpp), half the work of the full list
+      } else {  // each pair once, on the cluster list (stages/cohesion.hpp)
         graph_.add("cohesion", [=, this] {
-          cohesion_sums_.reset(n, cohesion_sum_bound<D>(list_, W_tension, k, particles_.kind, particles_.mass));
-          for_blocks(n, [&](IndexRange r) {
-            cohesion_once_per_pair<D>(r, list_, W_tension, k, particles_.kind, position_mass_, cohesion_sums_);
+          const std::size_t clusters = clusters_.clusters();
+          cohesion_sums_.reset(clusters_.member.size(),
+                               cohesion_sum_bound<D>(clusters_, W_tension, k, particles_.kind, particles_.mass));
+          for_blocks(clusters, block_clusters, [&](IndexRange r) {
+            cohesion_once_per_pair<D>(r, clusters_, W_tension, k, cluster_records_, cohesion_sums_);
           });
-          for_blocks(n, [&](IndexRange r) { cohesion_sums_.collect(r, derivatives_.cohesion_acceleration); });
+          std::fill(derivatives_.cohesion_acceleration.begin(), derivatives_.cohesion_acceleration.end(), Vec<D>::Zero());
+          for_blocks(clusters, block_clusters, [&](IndexRange r) {
+            collect_cohesion<D>(r, clusters_, cohesion_sums_, derivatives_.cohesion_acceleration);
+          });
           check_finite("cohesion", "acceleration", doubles(derivatives_.cohesion_acceleration), D);
-        }, {.reads = Fields{"list", "kind", "mass", "position_mass"}, .writes = {"cohesion_acceleration"}});
+        }, {.reads = Fields{"clusters", "cluster_records", "kind", "mass"}, .writes = {"cohesion_acceleration"}});
       }
       contributions.push_back(derivatives_.cohesion_acceleration);
       contribution_fields.push_back("cohesion_acceleration");
@@ -517,6 +552,8 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"adhesion_acceleration", {bytes(d.adhesion_acceleration)}},
           {"acceleration", {bytes(d.acceleration)}},
           {"list", {bytes(list_.rows), bytes(list_.index)}},
+          {"clusters", {bytes(clusters_.member), bytes(clusters_.count), bytes(clusters_.row), bytes(clusters_.partner)}},
+          {"cluster_records", {bytes(cluster_records_)}},
           {"pair_kernel", {bytes(pair_kernel_), one(pair_kernel_valid_)}},
           {"rebuild_request", {one(force_rebuild_)}},
           {"time", {one(time_)}},

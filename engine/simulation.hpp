@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "cluster_list.hpp"
 #include "fixed_point_sum.hpp"
 #include "io/binary_stream.hpp"
 #include "model.hpp"
@@ -87,6 +88,7 @@ class Simulation {
   void build_graph();
   void check_finite(const char* stage, const char* field, std::span<const double> values, int width) const;
   void check_domain(const char* stage);
+  void build_clusters();
   std::string describe(std::size_t i) const;
 
   Particles<D> particles_;
@@ -95,7 +97,14 @@ class Simulation {
   NeighbourList list_;
   NeighbourRebuild<D> rebuild_;
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
-  FixedPointSum<D> cohesion_sums_;   // the cohesion stage's once-per-pair sums
+  // The once-per-pair cohesion's cluster list (built with the neighbour list, from the same
+  // positions), its packed positions and masses, and its sums.
+  bool clustered_cohesion_ = false;
+  double cluster_edge_ = 0.0;  // m: 8^(1/D) particle spacings
+  ClusterList clusters_;
+  ClusterListWorkspace<D> cluster_workspace_;
+  std::vector<ClusterRecord<D>> cluster_records_;
+  FixedPointSum<D> cohesion_sums_;
   std::vector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
   std::vector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
   std::vector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for the force loop

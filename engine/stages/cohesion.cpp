@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/cluster_loop.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/pair_terms.hpp"
 
@@ -40,29 +41,35 @@ void cohesion(IndexRange range, const NeighbourList& list, const kernels::CubicS
 }
 
 template <int D>
-void cohesion_once_per_pair(IndexRange range, const NeighbourList& list, const kernels::CubicSpline<D>& W_tension,
-                            double k, std::span<const Kind> kind, std::span<const PositionMass> position_mass,
-                            FixedPointSum<D>& sums) {
-  exchange_pairs<D>(
-      range, list, Segment::FluidWideUpper, W_tension.support(), position_mass,
-      [&](std::size_t i) { return kind[i] == Kind::Fluid; },
-      [&](const Pairs<D>& p) {
+void cohesion_once_per_pair(IndexRange clusters, const ClusterList& list, const kernels::CubicSpline<D>& W_tension,
+                            double k, std::span<const ClusterRecord<D>> records, FixedPointSum<D>& sums) {
+  exchange_cluster_pairs<D>(
+      clusters, list, records, W_tension.support(),
+      [&](const ClusterPairs<D>& p) {
         const Batch F = gradient_factor(W_tension, p);
-        return std::pair{cohesion_term(p.mass_j, k, F) * p.xij, cohesion_term(Batch(-position_mass[p.i][D]), k, F) * p.xij};
+        return std::pair{cohesion_term(p.mass_j, k, F) * p.xij, cohesion_term(Batch(-p.mass_i), k, F) * p.xij};
       },
       sums);
 }
 
 template <int D>
-double cohesion_sum_bound(const NeighbourList& list, const kernels::CubicSpline<D>& W_tension, double k,
+double cohesion_sum_bound(const ClusterList& list, const kernels::CubicSpline<D>& W_tension, double k,
                           std::span<const Kind> kind, std::span<const double> mass) {
   double heaviest = 0.0;
-  std::size_t longest = 1;
   for (std::size_t i = 0; i < kind.size(); ++i)
-    if (kind[i] == Kind::Fluid)
-      heaviest = std::max(heaviest, mass[i]), longest = std::max(longest, list.of(i, Segment::FluidWide).size());
-  return std::max(2.0 * k * heaviest * W_tension.max_abs_dW() * 2.0 * static_cast<double>(longest),
+    if (kind[i] == Kind::Fluid) heaviest = std::max(heaviest, mass[i]);
+  return std::max(2.0 * k * heaviest * W_tension.max_abs_dW() * static_cast<double>(std::max<std::size_t>(list.most_pairs, 1)),
                   std::numeric_limits<double>::min());
+}
+
+template <int D>
+void collect_cohesion(IndexRange clusters, const ClusterList& list, const FixedPointSum<D>& sums,
+                      std::span<Vec<D>> acceleration) {
+  for (std::size_t c = clusters.begin; c < clusters.end; ++c)
+    for (std::size_t l = 0; l < list.count[c]; ++l) {
+      const std::size_t slot = c * ClusterList::width + l;
+      acceleration[list.member[slot]] = sums.total(slot);
+    }
 }
 
 template <int D>
@@ -88,11 +95,11 @@ void cohesion_from_tension_density(IndexRange range, const NeighbourList& list,
       IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, double,                  \
       std::span<const Kind>, std::span<const Vec<D>>, std::span<const double>,                   \
       std::span<const double>, std::span<const double>, std::span<Vec<D>>);                     \
-  template void cohesion_once_per_pair<D>(IndexRange, const NeighbourList&, const kernels::CubicSpline<D>&, \
-                                          double, std::span<const Kind>, std::span<const PositionMass>, \
-                                          FixedPointSum<D>&);                                      \
-  template double cohesion_sum_bound<D>(const NeighbourList&, const kernels::CubicSpline<D>&, double, \
-                                        std::span<const Kind>, std::span<const double>);
+  template void cohesion_once_per_pair<D>(IndexRange, const ClusterList&, const kernels::CubicSpline<D>&, double, \
+                                          std::span<const ClusterRecord<D>>, FixedPointSum<D>&);          \
+  template double cohesion_sum_bound<D>(const ClusterList&, const kernels::CubicSpline<D>&, double,        \
+                                        std::span<const Kind>, std::span<const double>);                   \
+  template void collect_cohesion<D>(IndexRange, const ClusterList&, const FixedPointSum<D>&, std::span<Vec<D>>);
 SPH_INSTANTIATE(2)
 SPH_INSTANTIATE(3)
 

@@ -28,15 +28,17 @@ TEST_CASE("fixed-point sum: order and split do not change the bits, error within
   auto sum_in = [&](const std::vector<std::size_t>& order, std::size_t parts) {
     FixedPointSum<3> sums;
     sums.reset(n, bound);
-    std::vector<FixedPointSum<3>::Part> split(parts, FixedPointSum<3>::Part(n));
+    std::vector<FixedPointSum<3>::Part> split(parts);
+    for (auto& part : split)
+      for (auto& coordinate : part) coordinate.assign(n, 0);
     for (std::size_t k = 0; k < order.size(); ++k) sums.add(split[k % parts], target[order[k]], value[order[k]]);
-    // Gather the parts into this thread's own, as collect would across threads.
+    // Gather the parts into this thread's own, as total does across threads.
     auto& mine = sums.local();
     for (const auto& part : split)
-      for (std::size_t i = 0; i < n; ++i)
-        for (int d = 0; d < 3; ++d) mine[i][d] += part[i][d];
+      for (std::size_t d = 0; d < 3; ++d)
+        for (std::size_t i = 0; i < n; ++i) mine[d][i] += part[d][i];
     std::vector<Vec<3>> out(n);
-    sums.collect(IndexRange{0, n}, out);
+    for (std::size_t i = 0; i < n; ++i) out[i] = sums.total(i);
     return std::pair{out, sums.resolution()};
   };
   std::vector<std::size_t> order(terms);

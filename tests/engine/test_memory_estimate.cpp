@@ -34,7 +34,7 @@ TEST_CASE("the estimate counts an interior particle's partners within support + 
   CHECK(e.fluid_wide == doctest::Approx(wide).epsilon(1e-12));  // 1766.1
   CHECK(e.wall_near == doctest::Approx(near / 2).epsilon(1e-12));
   CHECK(e.entries == doctest::Approx(1000 * wide + 500 * near / 2).epsilon(1e-12));
-  CHECK(e.list_bytes == doctest::Approx(4 * e.entries + 1500 * 48).epsilon(1e-12));  // 6 offsets a row
+  CHECK(e.list_bytes == doctest::Approx(4 * e.entries + 1500 * 32).epsilon(1e-12));  // 4 offsets a row
   CHECK(e.workspace_bytes == doctest::Approx(e.list_bytes).epsilon(1e-12));
   CHECK(e.cache_bytes == doctest::Approx(8 * (1000 * near + 500 * near / 2)).epsilon(1e-12));
   CHECK(e.total_bytes() == doctest::Approx(e.particle_bytes + e.list_bytes + e.workspace_bytes + e.cache_bytes));

@@ -1,5 +1,5 @@
-// The CSR neighbour list groups each row as [wall near][fluid near][fluid wide-only], with the
-// fluid partners j > i contiguous across the last two (engine/neighbour_list.cpp).
+// The CSR neighbour list groups each row as [wall near][fluid near][fluid wide-only]
+// (engine/neighbour_list.cpp).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -48,12 +48,6 @@ TEST_CASE_TEMPLATE("neighbour list segments hold exactly the pairs each stage ne
       errors += as_set(l->of(i, Segment::WallNear)) != wall_near;
       errors += as_set(l->of(i, Segment::FluidNear)) != fluid_near;
       if (kind[i] == Kind::Fluid) errors += as_set(l->of(i, Segment::FluidWide)) != fluid_wide;
-      // The half list: the FluidWide partners with j > i, each fluid pair in exactly one row.
-      std::set<std::uint32_t> upper;
-      for (std::uint32_t j : fluid_wide)
-        if (j > i) upper.insert(j);
-      errors += as_set(l->of(i, Segment::FluidWideUpper)) != upper;
-      errors += l->of(i, Segment::FluidWideUpper).size() != upper.size();
       if (kind[i] == Kind::Wall) errors += !l->of(i, Segment::WallNear).empty();
       errors += l->of(i, Segment::Near).size() != wall_near.size() + fluid_near.size();
     }

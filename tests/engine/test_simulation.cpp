@@ -93,9 +93,9 @@ std::vector<std::string> graph_of(const std::string& scene, const test::Override
 
 TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs") {
   // Kick-drift-kick drifts the density in `density_update` (no separate continuity rate).
-  // (`position_mass` packs x and m for the density drift and the once-per-pair cohesion,
-  // `pair_state` x, m, ρ and p/ρ² for the density gradient and the fluid forces, `pair_motion` v
-  // and ⟨∇ρ⟩ for the fluid forces.)
+  // (`position_mass` packs x and m for the density drift, `cluster_records` those of each
+  // cluster for the once-per-pair cohesion, `pair_state` x, m, ρ and p/ρ² for the density
+  // gradient and the fluid forces, `pair_motion` v and ⟨∇ρ⟩ for the fluid forces.)
   const std::vector<std::string> kdk_core{"accelerations", "density_update", "equation_of_state", "fluid_forces",
                                           "kdk_close", "kdk_open", "neighbours", "pair_motion", "pair_state",
                                           "position_mass", "time_step"};
@@ -117,39 +117,39 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     return sorted(v);
   };
   // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
-  CHECK(graph_of<2>("still-drop", {}) == drop({"cohesion"}));
+  CHECK(graph_of<2>("still-drop", {}) == drop({"cluster_records", "cohesion"}));
   // Without surface tension there is no cohesion stage either; without δ-SPH no diffusion.
   CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == drop({}));
-  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}, {"shifting", "0"}}) == with(kdk_core, {"cohesion"}));
+  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}, {"shifting", "0"}}) == with(kdk_core, {"cluster_records", "cohesion"}));
   // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
   CHECK(graph_of<2>("still-drop", {{"tension_diagnostics", "true"}}) ==
-        drop({"cohesion", "tension_density"}));
+        drop({"cluster_records", "cohesion", "tension_density"}));
   // On a wall under gravity: wall and gravity stages; adhesion only when switched on.
-  CHECK(graph_of<2>("drop-on-wall", {}) == drop({"cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {}) == drop({"cluster_records", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<3>("drop-on-wall", {{"adhesion", "0.5"}}) ==
-        drop({"adhesion", "cohesion", "gravity", "wall_forces"}));
+        drop({"adhesion", "cluster_records", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"gravity", "0"}}) ==
-        drop({"cohesion", "wall_forces"}));
+        drop({"cluster_records", "cohesion", "wall_forces"}));
   // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
   const test::Overrides laplace{{"dx", "0.08e-3"}};
-  CHECK(graph_of<2>("laplace", laplace) == drop({"cohesion", "damping", "tension_density"}));
+  CHECK(graph_of<2>("laplace", laplace) == drop({"cluster_records", "cohesion", "damping", "tension_density"}));
   auto undamped = laplace;
   undamped.emplace_back("damping_rate", "0");
-  CHECK(graph_of<2>("laplace", undamped) == drop({"cohesion", "tension_density"}));
+  CHECK(graph_of<2>("laplace", undamped) == drop({"cluster_records", "cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
   // δ-SPH's Fourtakas form needs no gradient; nor, without a memory, a running mean.
   CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"delta_sph_memory", "0"}, {"shifting", "0"}}) ==
-        with(kdk_core, {"apply_density_diffusion", "cohesion", "gravity", "wall_forces"}));
-  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cohesion", "gravity", "wall_forces"}));
+        with(kdk_core, {"apply_density_diffusion", "cluster_records", "cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cluster_records", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
-        drop({"cohesion", "gravity", "wall_forces", "wall_pressure"}));
+        drop({"cluster_records", "cohesion", "gravity", "wall_forces", "wall_pressure"}));
   CHECK(graph_of<2>("drop-on-wall", {{"tait_tension", "clip"}, {"artificial_stress", "0.2"},
                                      {"wall_friction", "tangential"}}) ==
-        drop({"cohesion", "gravity", "wall_forces"}));
+        drop({"cluster_records", "cohesion", "gravity", "wall_forces"}));
   // The Verlet graph has one update stage and no density drift stage.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}}) ==
-        sorted({"accelerations", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
-                "pair_motion", "pair_state", "position_mass", "time_step", "verlet_update"}));
+        sorted({"accelerations", "cluster_records", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
+                "pair_motion", "pair_state", "time_step", "verlet_update"}));
   // Verlet without cohesion reads no packed records.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}, {"sigma", "0"}}) ==
         sorted({"accelerations", "continuity", "equation_of_state", "fluid_forces", "neighbours", "pair_motion",
@@ -157,9 +157,9 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   // Verlet integrates the diffusion as part of the density rate; the running mean and the shift
   // close its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
-        sorted({"accelerations", "add_density_diffusion", "apply_shift", "cohesion", "continuity",
+        sorted({"accelerations", "add_density_diffusion", "apply_shift", "cluster_records", "cohesion", "continuity",
                 "density_gradient", "density_mean", "equation_of_state", "fluid_forces", "neighbours",
-                "pair_motion", "pair_state", "particle_shift", "position_mass", "time_step", "verlet_update"}));
+                "pair_motion", "pair_state", "particle_shift", "time_step", "verlet_update"}));
 }
 
 TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, Vec<3>) {

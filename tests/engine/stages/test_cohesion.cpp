@@ -1,14 +1,17 @@
-// Cohesion once per pair (engine/stages/cohesion.cpp, cohesion_once_per_pair): each pair of the
-// half list gives i 2k m_j ∇_i W̃_ij and j the opposite reaction scaled by m_i; against a hand
-// computation on two particles, and against the full-list form (attraction.hpp) on a random cluster, where it
-// must agree to within one fixed-point step a term and give the same bits however the particles
-// are split into ranges.
+// Cohesion once per pair (engine/stages/cohesion.cpp, cohesion_once_per_pair, on the cluster list
+// of engine/cluster_list.hpp): each fluid pair gives i 2k m_j ∇_i W̃_ij and j the opposite
+// reaction scaled by m_i; against a hand computation on two particles, and against the full-list
+// form (attraction.hpp) on a random block, where it must agree to within one fixed-point step a
+// term and give the same bits however the clusters are split into ranges.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/cluster_list.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/stages/attraction.hpp"
 #include "engine/stages/cohesion.hpp"
@@ -28,20 +31,23 @@ engine::NeighbourList list_of(const std::vector<Vec<D>>& x, const std::vector<Ki
   return list;
 }
 
-// The once-per-pair stage over the given split of [0, n).
+// The once-per-pair stage over the given split of the clusters (cut points past the end are
+// clamped), its sums collected per particle; non-fluid particles get zero.
 template <int D>
-std::vector<Vec<D>> once_per_pair(const engine::NeighbourList& list, const kernels::CubicSpline<D>& W, double k,
-                                  const std::vector<Kind>& kind, const std::vector<Vec<D>>& x,
-                                  const std::vector<double>& m, const std::vector<std::size_t>& cuts,
-                                  double* resolution = nullptr) {
+std::vector<Vec<D>> once_per_pair(const kernels::CubicSpline<D>& W, double k, const std::vector<Kind>& kind,
+                                  const std::vector<Vec<D>>& x, const std::vector<double>& m,
+                                  std::vector<std::size_t> cuts, double* resolution = nullptr) {
+  engine::ClusterList clusters;
+  engine::build_cluster_list<D>(x, kind, std::cbrt(8.0) * 1e-4, W.support(), clusters);
+  std::vector<engine::ClusterRecord<D>> records(clusters.clusters());
+  engine::pack_cluster_records<D>({0, clusters.clusters()}, clusters, x, m, records);
   engine::FixedPointSum<D> sums;
-  sums.reset(x.size(), engine::cohesion_sum_bound<D>(list, W, k, kind, m));
-  std::vector<engine::PositionMass> packed(x.size());
-  engine::pack_position_mass<D>({0, x.size()}, x, m, packed);
+  sums.reset(clusters.member.size(), engine::cohesion_sum_bound<D>(clusters, W, k, kind, m));
+  for (auto& cut : cuts) cut = std::min(cut, clusters.clusters());
   for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
-    engine::cohesion_once_per_pair<D>({cuts[c], cuts[c + 1]}, list, W, k, kind, packed, sums);
-  std::vector<Vec<D>> a(x.size());
-  sums.collect({0, x.size()}, a);
+    engine::cohesion_once_per_pair<D>({cuts[c], cuts[c + 1]}, clusters, W, k, records, sums);
+  std::vector<Vec<D>> a(x.size(), Vec<D>::Zero());
+  engine::collect_cohesion<D>({0, clusters.clusters()}, clusters, sums, a);
   if (resolution) *resolution = sums.resolution();
   return a;
 }
@@ -53,8 +59,7 @@ TEST_CASE("cohesion once per pair: two particles attract with 2k m dW~/dr, equal
   const std::vector<Vec<3>> x{{0, 0, 0}, {0.5 * h_tension, 0, 0}};
   const std::vector<Kind> kind(2, Kind::Fluid);
   const std::vector<double> m{m0, m1};
-  const auto list = list_of<3>(x, kind, 0.5 * W.support(), W.support());
-  const auto a = once_per_pair<3>(list, W, k, kind, x, m, {0, 2});
+  const auto a = once_per_pair<3>(W, k, kind, x, m, {0, 1});
   // ∇_0 W̃_01 = dW̃/dr (x_0 − x_1)/r = −dW̃/dr e_x, with dW̃/dr < 0: particle 0 is pulled towards 1.
   const double dW = W.dW(0.5 * h_tension);
   REQUIRE(dW < 0.0);
@@ -85,8 +90,8 @@ TEST_CASE("cohesion once per pair: the full-list result to a fixed-point step a 
   engine::attraction<3>({0, n}, list, engine::Segment::FluidWide, W, k, kind, x, m, full);
 
   double resolution = 0.0;
-  const auto whole = once_per_pair<3>(list, W, k, kind, x, m, {0, n}, &resolution);
-  const auto split = once_per_pair<3>(list, W, k, kind, x, m, {0, 1, 130, 131, 500, 777, n});
+  const auto whole = once_per_pair<3>(W, k, kind, x, m, {0, n}, &resolution);
+  const auto split = once_per_pair<3>(W, k, kind, x, m, {0, 1, 13, 14, 50, 77, n});
   std::size_t differing = 0, fluid = 0;
   for (std::size_t i = 0; i < n; ++i) {
     differing += whole[i] != split[i];

@@ -13,10 +13,11 @@ TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
   // Z ≈ 1.55 there: the coarse run is ahead, as the fine ones are (up to 20% at dx = 0.01 m; the
   // README, "The dam break", explains the experiment's clock delay). The checksum and the front
   // error (by 7e-13) moved when each row's fluid partners were re-ordered, j < i first
-  // (engine/neighbour_list.hpp): the sums run in another order.
+  // (engine/neighbour_list.hpp), and again (by 7e-13) when that split went and the partners
+  // came in the search's order: the sums run in another order.
   CHECK(s["steps"].get<int>() == 1951);
-  CHECK(s["checksum"].get<std::string>() == "b2245bb5c6ed1fea");
-  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.1670459679621672).epsilon(1e-9));
+  CHECK(s["checksum"].get<std::string>() == "9951cda149355929");
+  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796143245).epsilon(1e-9));
 }
 
 TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {

@@ -25,6 +25,11 @@
 // → × 1.421 the continuum k, +4.7%: data/calibrations/, docs/surface-tension.md), which raises σ by as
 // much and so lowers the 3D run's Weber number: 3D φ_max 1.3378 → 1.3255 (−0.9%) at 3.00 → 2.85 ms,
 // 548 steps as before, noise peak 0.04256 → 0.04261; the 2D values do not move (2D k is not recalibrated).
+// The cohesion moved to a cluster pair list (engine/cluster_list.hpp), which sums each particle's
+// cohesion in another order, and the rows' fluid partners lost their j < i / j > i split (search
+// order now): rounding only. 2D φ_max moved by −5.2e-11 (1.6889925677895 → 1.6889925677374), the
+// spread's maximum by −2.6e-10, the noise peaks by 1.5e-13 and 4.2e-13; 3D φ_max not at all, the
+// other values by at most 1.7e-15; the checksums changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -65,14 +70,14 @@ void check_pins(const nlohmann::json& s, const Pins& pins) {
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  check_pins(run_impact(2, "0.08e-3"), {1.6889925677895241, 3.5514859005647206, 1695, "fb1f2f32e2f91de5",
-                                        1.9851197820603976, 0.024008918749580426, 0.0211143466212451});
+  check_pins(run_impact(2, "0.08e-3"), {1.68899256773738, 3.5514859005648516, 1695, "284d2646c399f3e7",
+                                        1.9851197817958952, 0.02400891874942646, 0.021114346620825432});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3255089455751623, 2.847354392138855, 548, "9aca9120200d7dec", 1.419330646720498,
-                 0.04261416433106826, 0.03241270789546459});
+  check_pins(s, {1.3255089455751623, 2.8473543921388544, 548, "8ec55d35c7fc8adb", 1.4193306467204978,
+                 0.04261416433106861, 0.03241270789546626});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).

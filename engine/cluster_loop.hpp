@@ -1,0 +1,77 @@
+#pragma once
+// The once-per-pair loop over a cluster pair list (cluster_list.hpp), for a term whose two halves
+// are known together (an attraction: f_ji follows from f_ij). For each cluster ci and each
+// partner cj ≥ ci, cj's 8 positions and masses are loaded as whole batches, once for all of ci's
+// members; each member i then evaluates the frame (x_ij, r², the support test, 1/|x_ij| by the
+// Newton reciprocal square root of pair_loop.hpp) and the term against all 8 at once. The term
+// returns {to i, to j}; i's parts are summed lane by lane over its partners in list order and
+// added once, j's parts are summed over ci's members in member order and added to cj's 8
+// contiguous fixed-point sums with one vector add a coordinate. Within ci itself only the pairs
+// with j after i in the cluster count, so each pair is evaluated once.
+//
+// Every sum is either in a fixed order (i's lanes, j's over ci's members) or in fixed point (the
+// sums over clusters), so the result is the same whatever the split of the clusters between
+// threads. Collect the sums (FixedPointSum::total, slot by slot) after every range has run.
+#include <array>
+#include <span>
+#include <utility>
+
+#include "batch_vec.hpp"
+#include "cluster_list.hpp"
+#include "fixed_point_sum.hpp"
+#include "pair_loop.hpp"
+
+namespace sph::engine {
+
+// One member i of cluster ci against the 8 slots of cj.
+template <int D>
+struct ClusterPairs {
+  BatchVec<D> xij;  // x_i − x_j
+  Batch r2;         // |x_ij|²
+  Batch r, inverse_r;  // |x_ij| and 1/|x_ij|, with |x_ij| floored at 1e-9 of the support
+  BatchMask inside;    // slots holding a pair within the support (and counted here)
+  Batch mass_j;
+  double mass_i = 0.0;
+};
+
+template <int D, class Term>
+[[gnu::flatten]] inline void exchange_cluster_pairs(IndexRange clusters, const ClusterList& list,
+                                                    std::span<const ClusterRecord<D>> records, double support,
+                                                    Term&& term, FixedPointSum<D>& sums) {
+  constexpr std::size_t width = ClusterList::width;
+  auto& part = sums.local();
+  const double support2 = support * support, floor2 = 1e-18 * support2;
+  const Batch lane([](auto l) { return static_cast<double>(l); });
+  for (std::size_t ci = clusters.begin; ci < clusters.end; ++ci) {
+    const ClusterRecord<D>& own = records[ci];
+    const std::size_t members = list.count[ci];
+    std::array<BatchVec<D>, width> to_i{};
+    for (const std::uint32_t cj : list.partners(ci)) {
+      const ClusterRecord<D>& other = records[cj];
+      BatchVec<D> xj;
+      for (int d = 0; d < D; ++d) xj[d].copy_from(other[static_cast<std::size_t>(d)].data(), stdx::element_aligned);
+      const Batch mass_j(other[D].data(), stdx::element_aligned);
+      const BatchMask real = lane < static_cast<double>(list.count[cj]);
+      BatchVec<D> to_j{};
+      for (std::size_t a = 0; a < members; ++a) {
+        ClusterPairs<D> p;
+        for (int d = 0; d < D; ++d) p.xij[d] = own[static_cast<std::size_t>(d)][a] - xj[d];
+        p.r2 = p.xij.squaredNorm();
+        p.inside = real && p.r2 < support2;
+        if (cj == ci) p.inside = p.inside && lane > static_cast<double>(a);
+        if (stdx::none_of(p.inside)) continue;
+        const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
+        p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
+        p.r = floored_r2 * p.inverse_r;
+        p.mass_j = mass_j, p.mass_i = own[D][a];
+        const auto [part_i, part_j] = term(std::as_const(p));
+        accumulate(to_i[a], p.inside, part_i);
+        accumulate(to_j, p.inside, part_j);
+      }
+      sums.add_lanes(part, cj * width, to_j);
+    }
+    for (std::size_t a = 0; a < members; ++a) sums.add(part, ci * width + a, lane_sum(to_i[a]));
+  }
+}
+
+}  // namespace sph::engine
