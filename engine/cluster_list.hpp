@@ -1,7 +1,8 @@
 #pragma once
-// Cluster pair list (GROMACS's scheme, Páll & Hess 2013) for the once-per-pair cohesion: the
-// fluid particles grouped into clusters of up to 8 that are compact in space, and for each
-// cluster ci the clusters cj ≥ ci whose bounding boxes come within the list radius. A pair loop
+// Cluster pair list (GROMACS's scheme, Páll & Hess 2013) for the once-per-pair cohesion and the
+// analyzers of its pairs (its energy, its pair count): the fluid particles grouped into clusters
+// of up to 8 that are compact in space, and for each cluster ci the clusters cj ≥ ci whose
+// bounding boxes come within the list radius. A pair loop
 // over it (cluster_loop.hpp) loads a cluster's 8 positions and masses as whole batches and adds
 // j's part to 8 contiguous sums, instead of gathering each j and scattering to it.
 //

@@ -12,6 +12,7 @@
 // Every sum is either in a fixed order (i's lanes, j's over ci's members) or in fixed point (the
 // sums over clusters), so the result is the same whatever the split of the clusters between
 // threads. Collect the sums (FixedPointSum::total, slot by slot) after every range has run.
+// sum_cluster_pairs runs the same frames for a scalar total (an energy, a pair count).
 #include <array>
 #include <span>
 #include <utility>
@@ -20,6 +21,7 @@
 #include "cluster_list.hpp"
 #include "fixed_point_sum.hpp"
 #include "pair_loop.hpp"
+#include "parallel.hpp"
 
 namespace sph::engine {
 
@@ -34,44 +36,79 @@ struct ClusterPairs {
   double mass_i = 0.0;
 };
 
+// The frames of cluster ci against each of its partners cj: for each member a of ci with a pair
+// in the support, visit(a, cj, p); then partner_done(cj) once ci's members are through with cj.
+template <int D, class Visit, class PartnerDone>
+[[gnu::always_inline]] inline void cluster_frames(std::size_t ci, const ClusterList& list,
+                                                  std::span<const ClusterRecord<D>> records, double support,
+                                                  Visit&& visit, PartnerDone&& partner_done) {
+  const double support2 = support * support, floor2 = 1e-18 * support2;
+  const Batch lane([](auto l) { return static_cast<double>(l); });
+  const ClusterRecord<D>& own = records[ci];
+  const std::size_t members = list.count[ci];
+  for (const std::uint32_t cj : list.partners(ci)) {
+    const ClusterRecord<D>& other = records[cj];
+    BatchVec<D> xj;
+    for (int d = 0; d < D; ++d) xj[d].copy_from(other[static_cast<std::size_t>(d)].data(), stdx::element_aligned);
+    const Batch mass_j(other[D].data(), stdx::element_aligned);
+    const BatchMask real = lane < static_cast<double>(list.count[cj]);
+    for (std::size_t a = 0; a < members; ++a) {
+      ClusterPairs<D> p;
+      for (int d = 0; d < D; ++d) p.xij[d] = own[static_cast<std::size_t>(d)][a] - xj[d];
+      p.r2 = p.xij.squaredNorm();
+      p.inside = real && p.r2 < support2;
+      if (cj == ci) p.inside = p.inside && lane > static_cast<double>(a);
+      if (stdx::none_of(p.inside)) continue;
+      set_distance(p, floor2);
+      p.mass_j = mass_j, p.mass_i = own[D][a];
+      visit(a, cj, std::as_const(p));
+    }
+    partner_done(cj);
+  }
+}
+
 template <int D, class Term>
 [[gnu::flatten]] inline void exchange_cluster_pairs(IndexRange clusters, const ClusterList& list,
                                                     std::span<const ClusterRecord<D>> records, double support,
                                                     Term&& term, FixedPointSum<D>& sums) {
   constexpr std::size_t width = ClusterList::width;
   auto& part = sums.local();
-  const double support2 = support * support, floor2 = 1e-18 * support2;
-  const Batch lane([](auto l) { return static_cast<double>(l); });
   for (std::size_t ci = clusters.begin; ci < clusters.end; ++ci) {
-    const ClusterRecord<D>& own = records[ci];
-    const std::size_t members = list.count[ci];
     std::array<BatchVec<D>, width> to_i{};
-    for (const std::uint32_t cj : list.partners(ci)) {
-      const ClusterRecord<D>& other = records[cj];
-      BatchVec<D> xj;
-      for (int d = 0; d < D; ++d) xj[d].copy_from(other[static_cast<std::size_t>(d)].data(), stdx::element_aligned);
-      const Batch mass_j(other[D].data(), stdx::element_aligned);
-      const BatchMask real = lane < static_cast<double>(list.count[cj]);
-      BatchVec<D> to_j{};
-      for (std::size_t a = 0; a < members; ++a) {
-        ClusterPairs<D> p;
-        for (int d = 0; d < D; ++d) p.xij[d] = own[static_cast<std::size_t>(d)][a] - xj[d];
-        p.r2 = p.xij.squaredNorm();
-        p.inside = real && p.r2 < support2;
-        if (cj == ci) p.inside = p.inside && lane > static_cast<double>(a);
-        if (stdx::none_of(p.inside)) continue;
-        const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
-        p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
-        p.r = floored_r2 * p.inverse_r;
-        p.mass_j = mass_j, p.mass_i = own[D][a];
-        const auto [part_i, part_j] = term(std::as_const(p));
-        accumulate(to_i[a], p.inside, part_i);
-        accumulate(to_j, p.inside, part_j);
-      }
-      sums.add_lanes(part, cj * width, to_j);
-    }
-    for (std::size_t a = 0; a < members; ++a) sums.add(part, ci * width + a, lane_sum(to_i[a]));
+    BatchVec<D> to_j{};
+    cluster_frames<D>(
+        ci, list, records, support,
+        [&](std::size_t a, std::uint32_t, const ClusterPairs<D>& p) {
+          const auto [part_i, part_j] = term(p);
+          accumulate(to_i[a], p.inside, part_i);
+          accumulate(to_j, p.inside, part_j);
+        },
+        [&](std::uint32_t cj) {
+          sums.add_lanes(part, cj * width, to_j);
+          to_j = BatchVec<D>{};
+        });
+    for (std::size_t a = 0; a < list.count[ci]; ++a) sums.add(part, ci * width + a, lane_sum(to_i[a]));
   }
+}
+
+// Σ term(p) over every pair within the support, each once (a Batch a frame; for the analyzers:
+// an energy, a pair count). Each cluster's sum runs in list order and the clusters' sums are
+// added by reduce_blocks, so the total is the same on every thread count.
+template <int D, class Term>
+[[gnu::flatten]] inline double sum_cluster_pairs(const ClusterList& list, std::span<const ClusterRecord<D>> records,
+                                                 double support, Term&& term) {
+  return reduce_blocks(list.clusters(), 0.0, [&](IndexRange clusters) {
+    double total = 0.0;
+    for (std::size_t ci = clusters.begin; ci < clusters.end; ++ci) {
+      Batch sum(0.0);
+      cluster_frames<D>(
+          ci, list, records, support,
+          [&](std::size_t, std::uint32_t, const ClusterPairs<D>& p) { accumulate(sum, p.inside, term(p)); },
+          [](std::uint32_t) {});
+      total += lane_sum(sum);
+    }
+    return total;
+  }, [](double a, double b) { return a + b; });
 }
 
 }  // namespace sph::engine

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "cluster_loop.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "pair_loop.hpp"
 #include "parallel.hpp"
@@ -29,6 +30,15 @@ Vec<D> vector_sum_over(std::size_t n, Body&& body) {
     return s;
   }, [](const Vec<D>& a, const Vec<D>& b) { return Vec<D>(a + b); });
 }
+// The cluster records of the current positions (the step's own may predate its drift).
+template <int D>
+std::vector<ClusterRecord<D>> current_cluster_records(const Simulation<D>& sim) {
+  std::vector<ClusterRecord<D>> records(sim.clusters().clusters());
+  for_blocks(records.size(), block_clusters, [&](IndexRange r) {
+    pack_cluster_records<D>(r, sim.clusters(), sim.particles().position, sim.particles().mass, records);
+  });
+  return records;
+}
 }  // namespace
 
 template <int D>
@@ -53,16 +63,11 @@ Energy energy(const Simulation<D>& sim) {
   e.gravity = sum_over<D>(n, [&](std::size_t i) {
     return fluid(i) ? p.mass[i] * m.gravity * p.position[i][D - 1] : 0.0;
   });
-  if (m.cohesion) {
+  if (m.cohesion) {  // −k Σ_i m_i Σ_j m_j W̃_ij, each pair counted twice
     const kernels::CubicSpline<D> W(m.tension_h);
-    std::vector<double> potential(n, 0.0);  // −k m_i Σ_j m_j W̃_ij
-    for_blocks(n, [&](IndexRange range) {
-      gather_pairs<D>(
-          range, sim.neighbours(), Segment::FluidWide, W.support(), std::span<const Vec<D>>(p.position), fluid,
-          [&](const Pairs<D>& pairs) { return pairs.gather(p.mass) * W.W(pairs.r); },
-          [&](std::size_t i, double s) { potential[i] = -m.cohesion_k * p.mass[i] * s; });
-    });
-    e.cohesion = sum_over<D>(n, [&](std::size_t i) { return potential[i]; });
+    e.cohesion = -2.0 * m.cohesion_k *
+                 sum_cluster_pairs<D>(sim.clusters(), current_cluster_records(sim), W.support(),
+                                      [&](const ClusterPairs<D>& q) { return Batch(q.mass_i) * q.mass_j * W.W(q.r); });
   }
   return e;
 }
@@ -203,6 +208,13 @@ double fluid_pairs_within(const Simulation<D>& sim, Segment segment, double supp
 }
 
 template <int D>
+double cohesion_pairs(const Simulation<D>& sim) {
+  if (!sim.model().cohesion) return 0.0;
+  return 2.0 * sum_cluster_pairs<D>(sim.clusters(), current_cluster_records(sim), sim.model().wide_support(),
+                                    [](const ClusterPairs<D>&) { return Batch(1.0); });
+}
+
+template <int D>
 double nearest_fluid_pair2(const Simulation<D>& sim) {
   const auto& p = sim.particles();
   auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
@@ -222,6 +234,7 @@ double nearest_fluid_pair2(const Simulation<D>& sim) {
   template VelocityNoise velocity_noise<D>(const Simulation<D>&); \
   template double clumped_fraction<D>(const Simulation<D>&);     \
   template double fluid_pairs_within<D>(const Simulation<D>&, Segment, double); \
+  template double cohesion_pairs<D>(const Simulation<D>&);       \
   template double nearest_fluid_pair2<D>(const Simulation<D>&);  \
   template double tension_fraction<D>(const Simulation<D>&);     \
   template Vec<D> fluid_momentum<D>(const Particles<D>&);        \

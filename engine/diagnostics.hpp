@@ -59,6 +59,10 @@ double tension_fraction(const Simulation<D>& sim);
 // and benchmarks report.
 template <int D>
 double fluid_pairs_within(const Simulation<D>& sim, Segment segment, double support);
+// The ordered pairs of fluid particles within the cohesion kernel's support (on the cluster list:
+// the neighbour list holds the wide segment only where a stage needs it); 0 without cohesion.
+template <int D>
+double cohesion_pairs(const Simulation<D>& sim);
 template <int D>
 double nearest_fluid_pair2(const Simulation<D>& sim);
 

@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "batch_vec.hpp"
-#include "neighbour_search.hpp"
 
 namespace sph::engine {
 

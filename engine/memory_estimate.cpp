@@ -40,15 +40,19 @@ MemoryEstimate estimate_memory(std::size_t fluid, std::size_t wall, const Model&
   e.dim = D, e.fluid = fluid, e.wall = wall;
   const double near_radius = model.narrow_support() + model.skin;
   e.fluid_near = partners(D, near_radius, model.dx);
-  e.fluid_wide = model.cohesion ? std::max(partners(D, model.wide_support() + model.skin, model.dx), e.fluid_near) : e.fluid_near;
+  e.fluid_wide = model.needs_wide_list() ? std::max(partners(D, model.wide_support() + model.skin, model.dx), e.fluid_near) : e.fluid_near;
   e.wall_near = wall > 0 ? 0.5 * e.fluid_near : 0.0;
   const double n = static_cast<double>(fluid + wall);
   e.entries = fluid * e.fluid_wide + wall * e.wall_near;
+  // The cluster list: one 4-byte partner per cluster pair, each pair of clusters once; a pair of
+  // clusters holds 64 particle pairs, about half of them within the radius (perf/RESULTS.md).
+  const double wide_partners = model.cohesion ? partners(D, model.wide_support() + model.skin, model.dx) : 0.0;
+  e.cluster_pairs = fluid * wide_partners / 64.0;
   // The cohesion's fixed-point sums: one D-vector per particle and thread (fixed_point_sum.hpp).
   const double threads = std::max(1, tbb::this_task_arena::max_concurrency());
   e.particle_bytes = n * (bytes_per_particle<D>() + (model.cohesion ? threads * D * sizeof(std::int64_t) : 0.0));
-  e.list_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row);
-  e.workspace_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row);
+  e.list_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row) + e.cluster_pairs * sizeof(std::uint32_t);
+  e.workspace_bytes = e.entries * sizeof(std::uint32_t) + n * sizeof(NeighbourList::Row);  // the clusters' is small
   const double near_entries = fluid * e.fluid_near + wall * e.wall_near;
   e.cache_bytes = model.integrator == Integrator::KickDriftKick ? near_entries * sizeof(double) : 0.0;
   return e;
@@ -78,9 +82,9 @@ std::string describe(const MemoryEstimate& e, std::optional<double> available) {
   std::string text = fmt::format(
       "particles: {} ({} fluid, {} wall), {}D\n"
       "neighbour-list entries: {:.4g} (a fluid row {:.0f}, of them {:.0f} within the pressure kernel's radius; "
-      "a wall row {:.0f})\n"
+      "a wall row {:.0f}); cluster pairs: {:.4g}\n"
       "memory: particles {}, neighbour list {}, its build workspace {}, kdk pair cache {}: {} in all\n",
-      e.fluid + e.wall, e.fluid, e.wall, e.dim, e.entries, e.fluid_wide, e.fluid_near, e.wall_near,
+      e.fluid + e.wall, e.fluid, e.wall, e.dim, e.entries, e.fluid_wide, e.fluid_near, e.wall_near, e.cluster_pairs,
       gigabytes(e.particle_bytes), gigabytes(e.list_bytes), gigabytes(e.workspace_bytes), gigabytes(e.cache_bytes),
       gigabytes(e.total_bytes()));
   text += available ? fmt::format("available: {}\n", gigabytes(*available)) : std::string("available: unknown\n");

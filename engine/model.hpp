@@ -114,6 +114,15 @@ struct Model {
   bool needs_tension_density() const {
     return cohesion && (cohesion_form == CohesionForm::General || tension_diagnostics);
   }
+  // The default cohesion: each pair once, on the fluid particles' cluster list. The general form
+  // and the Tait tension routed through W̃ gather per-particle stresses through the neighbour
+  // list's wide segment instead.
+  bool cohesion_on_clusters() const {
+    return cohesion && cohesion_form != CohesionForm::General && tait_tension != TaitTension::TensionKernel;
+  }
+  // The neighbour list holds the wide (cohesion) segment only where a stage or ρ̃ reads it: it is
+  // four fifths of a 3D list's entries and most of its rebuild.
+  bool needs_wide_list() const { return cohesion && (!cohesion_on_clusters() || tension_diagnostics); }
 };
 
 inline double Model::narrow_support() const {

@@ -6,6 +6,10 @@
 //   fluid i:  [ wall j, r < narrow ) [ fluid j, r < narrow ) [ fluid j, narrow ≤ r < wide )
 //   wall  i:                         [ fluid j, r < narrow )
 //
+// The wide segment is built only where a stage gathers through it (Model::needs_wide_list: the
+// general cohesion form, the Tait tension routed through W̃, ρ̃); the default cohesion and the
+// analyzers of its pairs run on the cluster list, and without the wide segment FluidWide is
+// FluidNear.
 // Within each segment the partners come in the search's order. (The once-per-pair cohesion
 // runs on a cluster list instead: cluster_list.hpp.)
 //
@@ -27,7 +31,7 @@ enum class Segment {
   WallNear,   // wall neighbours within the narrow radius (pressure, wall drag, adhesion)
   FluidNear,  // fluid neighbours within the narrow radius (continuity, pressure, viscosity)
   Near,       // both of the above
-  FluidWide,  // fluid neighbours within the wide radius (cohesion, tension density); fluid rows only
+  FluidWide,  // fluid neighbours within the wide radius (cohesion forms, ρ̃); fluid rows only
 };
 
 struct NeighbourList {

@@ -33,7 +33,7 @@ namespace sph::engine {
 // A particle's position and mass in one 32-byte record (x_0 … x_{D−1}, m, zero padding in 2D): a
 // loop over these reads each lane's x_j and m_j with one load instead of D + 1 gathers
 // (kernels/simd.hpp, gather_records). For the stages that need no other field of j (the density
-// drift, cohesion); pack_position_mass writes them once the step's positions are final.
+// drift); pack_position_mass writes them once the step's positions are final.
 using PositionMass = std::array<double, 4>;
 
 template <int D>
@@ -132,6 +132,16 @@ struct Pairs {
   }
 };
 
+// A frame's |x_ij| and 1/|x_ij| from its r², floored at floor2 (coincident particles), by the
+// Newton reciprocal square root: no sqrt, no division. `p` is Pairs here, ClusterPairs in
+// cluster_loop.hpp.
+template <class Frame>
+inline void set_distance(Frame& p, double floor2) {
+  const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
+  p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
+  p.r = floored_r2 * p.inverse_r;
+}
+
 // acc += c in the lanes of `mask`.
 inline void accumulate(Batch& acc, const BatchMask& mask, const Batch& c) { stdx::where(mask, acc) += c; }
 template <int D>
@@ -225,9 +235,7 @@ template <int D, class Positions, class Active, class Term, class Finish>
         p.r2 = p.xij.squaredNorm();
         p.inside = lane < static_cast<double>(count) && p.r2 < support2;
         if (stdx::none_of(p.inside)) continue;
-        const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
-        p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
-        p.r = floored_r2 * p.inverse_r;
+        set_distance(p, floor2);
         accumulate(acc, p.inside, term(std::as_const(p)));
       }
     }

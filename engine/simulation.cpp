@@ -41,10 +41,8 @@ void Derivatives<D>::resize(std::size_t n) {
 template <int D>
 Simulation<D>::Simulation(Particles<D> particles, const Model& model)
     : particles_(std::move(particles)), model_(model),
-      rebuild_({model.narrow_support(), model.wide_support(), model.skin, model.search}) {
+      rebuild_({model.narrow_support(), model.needs_wide_list() ? model.wide_support() : 0.0, model.skin, model.search}) {
   derivatives_.resize(particles_.size());
-  const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
-  clustered_cohesion_ = model_.cohesion && model_.cohesion_form != CohesionForm::General && !routed_tension;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (particles_.kind[i] == Kind::Fluid) {
       cluster_edge_ = std::pow(8.0 * particles_.mass[i] / model_.rho0, 1.0 / D);
@@ -62,7 +60,7 @@ Simulation<D>::~Simulation() = default;
 
 template <int D>
 void Simulation<D>::build_clusters() {
-  if (clustered_cohesion_)
+  if (model_.cohesion)
     build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, model_.wide_support() + model_.skin, clusters_,
                           cluster_workspace_);
 }
@@ -214,7 +212,7 @@ void Simulation<D>::build_graph() {
       }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
     }
     // x and m of each cluster as batches, for the once-per-pair cohesion (engine/cluster_loop.hpp).
-    if (clustered_cohesion_) {
+    if (model_.cohesion_on_clusters()) {
       graph_.add("cluster_records", [=, this] {
         cluster_records_.resize(clusters_.clusters());
         for_blocks(clusters_.clusters(), block_clusters, [&](IndexRange r) {

@@ -67,6 +67,9 @@ class Simulation {
   const Particles<D>& particles() const { return particles_; }
   const Derivatives<D>& derivatives() const { return derivatives_; }
   const NeighbourList& neighbours() const { return list_; }
+  // The fluid particles' clusters and their partners within the cohesion's support + skin; empty
+  // without cohesion.
+  const ClusterList& clusters() const { return clusters_; }
   const Model& model() const { return model_; }
   // Scenes may change the wall viscosity between steps (spreading → recoil).
   void set_wall_viscosity(double nu_wall) { model_.wall_viscosity = nu_wall; }
@@ -97,9 +100,9 @@ class Simulation {
   NeighbourList list_;
   NeighbourRebuild<D> rebuild_;
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
-  // The once-per-pair cohesion's cluster list (built with the neighbour list, from the same
-  // positions), its packed positions and masses, and its sums.
-  bool clustered_cohesion_ = false;
+  // The fluid particles' cluster list (built with the neighbour list, from the same positions,
+  // in every cohesion scene: the once-per-pair cohesion and the analyzers of the cohesion's pairs
+  // read it), and the cohesion's packed positions and masses and its sums.
   double cluster_edge_ = 0.0;  // m: 8^(1/D) particle spacings
   ClusterList clusters_;
   ClusterListWorkspace<D> cluster_workspace_;

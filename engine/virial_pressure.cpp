@@ -1,5 +1,7 @@
 #include "virial_pressure.hpp"
 
+#include <stdexcept>
+
 #include "kernels/cubic_spline.hpp"
 #include "pair_loop.hpp"
 #include "pair_terms.hpp"
@@ -12,6 +14,8 @@ void virial_pressure(const Simulation<D>& sim, std::span<double> out) {
   const auto& p = sim.particles();
   const Model& m = sim.model();
   const auto& list = sim.neighbours();
+  if (m.cohesion && !m.needs_wide_list())
+    throw std::logic_error("virial_pressure: the cohesion's pairs need the neighbour list's wide segment (set tension_diagnostics = true)");
   const std::span<const Vec<D>> x(p.position);
   auto fluid = [&](std::size_t i) { return p.kind[i] == Kind::Fluid; };
   const auto& p_over_rho2 = sim.derivatives().pressure_over_density2;

@@ -84,10 +84,10 @@ engine::Particles<D> jittered_block(long n, double dx) {
 template <int D>
 std::map<std::string, double> pair_counts(const engine::Simulation<D>& sim) {
   // The block is all fluid, so the fluid rows are every row.
-  const double narrow = sim.model().narrow_support(), wide = sim.model().wide_support();
+  const double narrow = sim.model().narrow_support();
   return {{"density_update", engine::fluid_pairs_within(sim, engine::Segment::Near, narrow)},
           {"fluid_forces", engine::fluid_pairs_within(sim, engine::Segment::FluidNear, narrow)},
-          {"cohesion", engine::fluid_pairs_within(sim, engine::Segment::FluidWide, wide)}};
+          {"cohesion", engine::cohesion_pairs(sim)}};
 }
 
 template <int D>

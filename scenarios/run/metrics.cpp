@@ -12,9 +12,7 @@ nlohmann::json performance_json(const engine::Simulation<D>& sim, double wall_ti
   const auto& p = sim.particles();
   const double fluid = static_cast<double>(p.count(engine::Kind::Fluid));
   const double near = engine::fluid_pairs_within(sim, engine::Segment::Near, sim.model().narrow_support());
-  const double wide = sim.model().cohesion
-                          ? engine::fluid_pairs_within(sim, engine::Segment::FluidWide, sim.model().wide_support())
-                          : 0.0;
+  const double wide = engine::cohesion_pairs(sim);
   const double steps = static_cast<double>(sim.steps());
   return {{"particle_steps_per_s", wall_time > 0 ? p.size() * steps / wall_time : 0.0},
           {"neighbours_per_fluid_particle", fluid > 0 ? near / fluid : 0.0},

@@ -1,9 +1,10 @@
-// engine::velocity_noise (engine/diagnostics.cpp): the kinetic energy of particle-scale velocity
-// noise about the neighbours' mean and beyond a local linear fit, on a drop at rest given chosen
-// velocity fields.
+// engine/diagnostics.cpp: the kinetic energy of particle-scale velocity noise about the
+// neighbours' mean and beyond a local linear fit, on a drop at rest given chosen velocity fields;
+// the cohesion's energy and pair count.
 #include <doctest/doctest.h>
 
 #include "engine/diagnostics.hpp"
+#include "kernels/cubic_spline.hpp"
 #include "support/scenes.hpp"
 
 using namespace sph;
@@ -89,4 +90,37 @@ TEST_CASE_TEMPLATE("velocity noise beyond a linear fit: none in any linear flow,
   MESSAGE("random ±u: noise / kinetic about the fit " << noisy_fit / noisy_kinetic << ", about the mean "
                                                       << noisy_mean / noisy_kinetic);
   CHECK(noisy_fit > 0.6 * noisy_kinetic);
+}
+
+// The cohesion's energy and pair count run on the cluster list (the neighbour list has no wide
+// segment where the cohesion does not need one): against a direct sum over every pair of fluid
+// particles.
+TEST_CASE_TEMPLATE("cohesion energy and pair count on the cluster list equal the direct sum over all pairs", V,
+                   Vec<2>, Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  const auto sim = drop_with<D>([](const Vec<D>&, std::size_t) { return Vec<D>::Zero(); });
+  const auto& p = sim.particles();
+  const engine::Model& m = sim.model();
+  REQUIRE(m.cohesion_on_clusters());
+  // The default drop's list stops at the pressure kernel's radius.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == engine::Kind::Fluid)
+      REQUIRE(sim.neighbours().of(i, engine::Segment::FluidWide).size() ==
+              sim.neighbours().of(i, engine::Segment::FluidNear).size());
+  const kernels::CubicSpline<D> W(m.tension_h);
+  double potential = 0.0, pairs = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (i == j || p.kind[i] != engine::Kind::Fluid || p.kind[j] != engine::Kind::Fluid) continue;
+      const double r = (p.position[i] - p.position[j]).norm();
+      if (r >= W.support()) continue;
+      potential -= m.cohesion_k * p.mass[i] * p.mass[j] * W.W(r);
+      pairs += 1.0;
+    }
+  REQUIRE(pairs > 100.0 * static_cast<double>(p.count(engine::Kind::Fluid)));
+  CHECK(engine::cohesion_pairs(sim) == pairs);  // a count: exact
+  // The same ~1e7 terms of one sign in another order (and W̃ of r from the reciprocal square
+  // root, 1.5 ulp): rounding of order 1e-15 relative; 1e-12 leaves room and still fails on any
+  // pair missed or counted once (≥ 1e-8 of the sum).
+  CHECK(engine::energy(sim).cohesion == doctest::Approx(potential).epsilon(1e-12));
 }

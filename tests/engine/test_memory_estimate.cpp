@@ -26,7 +26,8 @@ engine::Model impact_model(engine::Integrator integrator) {
 }  // namespace
 
 TEST_CASE("the estimate counts an interior particle's partners within support + skin, 4 bytes an entry") {
-  const engine::Model m = impact_model(engine::Integrator::KickDriftKick);
+  engine::Model m = impact_model(engine::Integrator::KickDriftKick);
+  m.tension_diagnostics = true;  // rho~ reads the list's wide segment
   const auto e = engine::estimate_memory<3>(1000, 500, m);
   // Hand count: (4/3) π (r/dx)³ − 1 lattice points within r.
   const double near = 4.0 / 3.0 * std::numbers::pi * std::pow(4.3, 3) - 1, wide = 4.0 / 3.0 * std::numbers::pi * std::pow(7.5, 3) - 1;
@@ -34,10 +35,19 @@ TEST_CASE("the estimate counts an interior particle's partners within support + 
   CHECK(e.fluid_wide == doctest::Approx(wide).epsilon(1e-12));  // 1766.1
   CHECK(e.wall_near == doctest::Approx(near / 2).epsilon(1e-12));
   CHECK(e.entries == doctest::Approx(1000 * wide + 500 * near / 2).epsilon(1e-12));
-  CHECK(e.list_bytes == doctest::Approx(4 * e.entries + 1500 * 32).epsilon(1e-12));  // 4 offsets a row
-  CHECK(e.workspace_bytes == doctest::Approx(e.list_bytes).epsilon(1e-12));
+  CHECK(e.cluster_pairs == doctest::Approx(1000 * wide / 64).epsilon(1e-12));
+  CHECK(e.list_bytes == doctest::Approx(4 * e.entries + 1500 * 32 + 4 * e.cluster_pairs).epsilon(1e-12));  // 4 offsets a row
+  CHECK(e.workspace_bytes == doctest::Approx(e.list_bytes - 4 * e.cluster_pairs).epsilon(1e-12));
   CHECK(e.cache_bytes == doctest::Approx(8 * (1000 * near + 500 * near / 2)).epsilon(1e-12));
   CHECK(e.total_bytes() == doctest::Approx(e.particle_bytes + e.list_bytes + e.workspace_bytes + e.cache_bytes));
+}
+
+TEST_CASE("the default cohesion runs on the cluster list: the neighbour list has no wide rows") {
+  const engine::Model m = impact_model(engine::Integrator::KickDriftKick);
+  const auto e = engine::estimate_memory<3>(1000, 500, m);
+  const double wide = 4.0 / 3.0 * std::numbers::pi * std::pow(7.5, 3) - 1;
+  CHECK(e.fluid_wide == e.fluid_near);
+  CHECK(e.cluster_pairs == doctest::Approx(1000 * wide / 64).epsilon(1e-12));
 }
 
 TEST_CASE("Verlet keeps no pair cache, and a run without cohesion has no wide rows") {
@@ -48,6 +58,7 @@ TEST_CASE("Verlet keeps no pair cache, and a run without cohesion has no wide ro
   CHECK(e.fluid_wide == e.fluid_near);
   CHECK(e.fluid_near == doctest::Approx(std::numbers::pi * 4.3 * 4.3 - 1).epsilon(1e-12));
   CHECK(e.wall_near == 0.0);
+  CHECK(e.cluster_pairs == 0.0);
 }
 
 TEST_CASE("SPHDROP_MEMORY_LIMIT sets the memory a run may use, and without it MemAvailable does") {

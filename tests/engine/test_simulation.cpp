@@ -67,9 +67,15 @@ TEST_CASE_TEMPLATE("cohesion through rho~ equals the cancelled form 2k sum m gra
   general.step();
   const auto& a = cancelled.derivatives().cohesion_acceleration;
   const auto& b = general.derivatives().cohesion_acceleration;
+  // By particle id: the general form's list keeps the wide segment, so its search sorts the
+  // particles on cells of another size.
+  std::vector<std::size_t> in_general(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) in_general[general.particles().id[i]] = i;
   double largest = 0.0, worst = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    largest = std::max(largest, a[i].norm()), worst = std::max(worst, (a[i] - b[i]).norm());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec<D>& same = b[in_general[cancelled.particles().id[i]]];
+    largest = std::max(largest, a[i].norm()), worst = std::max(worst, (a[i] - same).norm());
+  }
   CHECK(largest > 0.0);
   // (−k ρ̃²)/ρ̃² rounds to −k within an ulp or two, so the forms agree to ~1e-15 relative.
   CHECK(worst < 1e-13 * largest);

@@ -19,6 +19,7 @@ TEST_CASE_TEMPLATE("virial pressure: D Σ V_i P_i equals Σ m_i (|v_i|² + x_i �
   auto setup = test::build_scene<D>("still-drop");
   const Vec<D> u = Vec<D>::Constant(0.3);  // m/s, a kinetic pressure ρu² of some 100 Pa
   for (auto& v : setup.particles.velocity) v = u;
+  setup.model.tension_diagnostics = true;  // the virial reads the cohesion's pairs from the list's wide segment
   setup.particles.velocity_previous = setup.particles.velocity;
   engine::Simulation<D> sim(std::move(setup.particles), setup.model);
   sim.step();  // the first kick-drift-kick pass evaluates the forces at the initial state

@@ -28,11 +28,14 @@ TEST_CASE("run --dry-run prints particles, list entries and memory of the 3D imp
   const double fluid = number(r.out, "particles: [0-9]+ \\(([0-9]+) fluid");
   CHECK(fluid > 1.45e6);
   CHECK(fluid < 1.75e6);
-  CHECK(number(r.out, "a fluid row ([0-9]+)") == 1766);  // the cohesion ball of 7.5 dx (list radius)
-  CHECK(number(r.out, "of them ([0-9]+) within") == 332);  // the pressure kernel's, 4.3 dx
-  // Entries: 4 bytes each, twice (the list and its build workspace): over 20 GB for 1.6 million
-  // fluid particles, which is where the run ended in std::bad_alloc.
-  CHECK(number(r.out, "([0-9.]+) GB in all") > 20.0);
+  // The cohesion runs on the cluster list, so a fluid row holds the pressure kernel's ball of
+  // 4.3 dx (list radius) only, and the clusters a pair for every 64 of the cohesion's 1766.
+  CHECK(number(r.out, "a fluid row ([0-9]+)") == 332);
+  CHECK(number(r.out, "of them ([0-9]+) within") == 332);
+  CHECK(number(r.out, "cluster pairs: ([0-9.e+]+)") == doctest::Approx(fluid * 1766.1 / 64).epsilon(1e-3));  // printed to 4 digits
+  // Entries: 4 bytes each, twice (the list and its build workspace): over 4.2 GB for 1.6 million
+  // fluid particles' rows alone.
+  CHECK(number(r.out, "([0-9.]+) GB in all") > 4.2);
   CHECK(r.out.find("available: ") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out));
 }

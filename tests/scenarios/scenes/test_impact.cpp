@@ -29,7 +29,13 @@
 // cohesion in another order, and the rows' fluid partners lost their j < i / j > i split (search
 // order now): rounding only. 2D φ_max moved by −5.2e-11 (1.6889925677895 → 1.6889925677374), the
 // spread's maximum by −2.6e-10, the noise peaks by 1.5e-13 and 4.2e-13; 3D φ_max not at all, the
-// other values by at most 1.7e-15; the checksums changed, the step counts did not.
+// other values by at most 1.7e-15; the checksums changed, the step counts did not. The neighbour
+// list dropped its wide segment where the cohesion runs on clusters (Model::needs_wide_list): the
+// search's cells follow the narrow radius, so the particles sort in another order and each
+// particle's neighbours come in another order: rounding only. 2D φ_max moved by +6.7e-11
+// (1.6889925677374 → 1.6889925678044), the spread's maximum by +2.7e-10, the noise peaks by
+// 1.4e-13 and 6.2e-13; 3D φ_max not at all, the noise peaks by 5e-16 and 3.5e-15; the checksums
+// changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -70,14 +76,14 @@ void check_pins(const nlohmann::json& s, const Pins& pins) {
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  check_pins(run_impact(2, "0.08e-3"), {1.68899256773738, 3.5514859005648516, 1695, "284d2646c399f3e7",
-                                        1.9851197817958952, 0.02400891874942646, 0.021114346620825432});
+  check_pins(run_impact(2, "0.08e-3"), {1.6889925678043594, 3.551485900564475, 1695, "4f752a3390d27207",
+                                        1.985119782069181, 0.024008918749567478, 0.02111434662173198});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3255089455751623, 2.8473543921388544, 548, "8ec55d35c7fc8adb", 1.4193306467204978,
-                 0.04261416433106861, 0.03241270789546626});
+  check_pins(s, {1.3255089455751623, 2.8473543921388536, 548, "513539aaa98603b5", 1.4193306467204978,
+                 0.04261416433106811, 0.03241270789546661});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
