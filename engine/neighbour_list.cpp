@@ -3,6 +3,7 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace sph::engine {
 
@@ -20,6 +21,14 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   const std::size_t blocks = (n + block_size - 1) / block_size;
   auto& local = workspace.blocks;
   local.resize(blocks);
+  // A wall row holds fluid partners only, so a wall particle farther than the narrow radius from
+  // the fluid's bounding box has none: its query is skipped (most of a wide wall, away from the drop).
+  Vec<D> fluid_lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), fluid_hi = -fluid_lo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind[i] == Kind::Fluid) fluid_lo = fluid_lo.cwiseMin(x[i]), fluid_hi = fluid_hi.cwiseMax(x[i]);
+  auto reaches_fluid = [&](const Vec<D>& xi) {
+    return (fluid_lo - xi).cwiseMax(xi - fluid_hi).cwiseMax(0.0).squaredNorm() < narrow2;
+  };
 
   // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
   // the points, not on which thread builds it).
@@ -39,6 +48,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       // A wall row: its fluid partners within the narrow radius.
       wide_only.clear();
       const bool fluid_row = kind[i] == Kind::Fluid, wide_row = fluid_row && wide_radius > narrow_radius;
+      if (!fluid_row && !reaches_fluid(x[i])) continue;
       if (fluid_row) {
         found.clear();
         search.neighbours(i, narrow_radius, found, Among::NotFluid);
