@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/diagnostics.hpp"
 #include "engine/virial_pressure.hpp"
@@ -41,4 +42,15 @@ TEST_CASE_TEMPLATE("virial pressure: D Σ V_i P_i equals Σ m_i (|v_i|² + x_i �
   // Both sides add the same pair products in different orders: agreement to rounding, far below
   // the 1e-3 that a wrong factor (½, D, a missing segment) would leave.
   CHECK(std::abs(kinetic + moment - virial) < 1e-9 * (scale + kinetic));
+}
+
+// Where the cohesion runs on the cluster list the neighbour list has no wide segment, and the
+// virial, which reads the cohesion's pairs from it, says so instead of leaving them out.
+TEST_CASE("virial pressure without the list's wide segment is refused") {
+  auto setup = test::build_scene<3>("still-drop");
+  REQUIRE(setup.model.cohesion_on_clusters());
+  REQUIRE_FALSE(setup.model.needs_wide_list());
+  engine::Simulation<3> sim(std::move(setup.particles), setup.model);
+  std::vector<double> P(sim.particles().size());
+  CHECK_THROWS_WITH_AS(engine::virial_pressure<3>(sim, P), doctest::Contains("tension_diagnostics"), std::logic_error);
 }
