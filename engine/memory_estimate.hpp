@@ -2,12 +2,14 @@
 // What a run will hold in memory, estimated before anything large is allocated: from the particle
 // counts and the model's kernel supports at the initial spacing. A fluid row of the neighbour list
 // holds the lattice points within the list radius (support + skin) of the widest kernel it serves
-// (the cohesion's only where the list keeps the wide segment: Model::needs_wide_list), a wall row the fluid half of the pressure kernel's ball; entries are 4-byte indices, rows 48
-// bytes; the build workspace holds a second copy of the entries; kick-drift-kick keeps one 8-byte
-// pair kernel per near entry; the particles are held twice (their arrays and the rebuild's spare
-// copy) beside the stages' per-particle arrays and, with cohesion, a D-vector of fixed-point sums
-// per particle and thread. The counts are an interior particle's, an upper
-// bound on a drop's average (a drop's surface particles have fewer partners).
+// (the cohesion's only where the list keeps the wide segment: Model::needs_wide_list), a wall row
+// the fluid half of the pressure kernel's ball; entries are 4-byte indices, rows 32 bytes; the
+// cohesion's cluster list one 4-byte partner per cluster pair; the build workspace holds a second
+// copy of the entries; kick-drift-kick keeps one 8-byte pair kernel per near entry; the particles
+// are held twice (their arrays and the rebuild's spare copy) beside the stages' per-particle
+// arrays and, with cohesion, a D-vector of fixed-point sums per particle and thread. The counts
+// are an interior particle's, an upper bound on a drop's average (a drop's surface particles have
+// fewer partners).
 #include <cstddef>
 #include <optional>
 #include <string>
