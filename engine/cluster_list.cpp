@@ -89,8 +89,7 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
         for (std::size_t k = bucket_start[bucket]; k < bucket_start[bucket + 1]; ++k) {
           const std::uint32_t cj = in_bucket[k];
           if (cj < ci) continue;
-          const Vec<D> gap = (box_lo[cj] - box_hi[ci]).cwiseMax(box_lo[ci] - box_hi[cj]).cwiseMax(0.0);
-          if (gap.squaredNorm() < radius2) partners.push_back(cj);
+          if (box_gap2<D>(box_lo[ci], box_hi[ci], box_lo[cj], box_hi[cj]) < radius2) partners.push_back(cj);
         }
       }
       std::sort(partners.begin() + static_cast<std::ptrdiff_t>(first), partners.end());

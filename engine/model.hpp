@@ -118,8 +118,10 @@ struct Model {
   // and the Tait tension routed through W̃ gather per-particle stresses through the neighbour
   // list's wide segment instead.
   bool cohesion_on_clusters() const {
-    return cohesion && cohesion_form != CohesionForm::General && tait_tension != TaitTension::TensionKernel;
+    return cohesion && cohesion_form != CohesionForm::General && !tension_routed();
   }
+  // The Tait tension routed through the cohesion's kernel W̃ (it needs cohesion's pairs).
+  bool tension_routed() const { return cohesion && tait_tension == TaitTension::TensionKernel; }
   // The neighbour list holds the wide (cohesion) segment only where a stage or ρ̃ reads it: it is
   // four fifths of a 3D list's entries and most of its rebuild.
   bool needs_wide_list() const { return cohesion && (!cohesion_on_clusters() || tension_diagnostics); }

@@ -26,9 +26,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   Vec<D> fluid_lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), fluid_hi = -fluid_lo;
   for (std::size_t i = 0; i < n; ++i)
     if (kind[i] == Kind::Fluid) fluid_lo = fluid_lo.cwiseMin(x[i]), fluid_hi = fluid_hi.cwiseMax(x[i]);
-  auto reaches_fluid = [&](const Vec<D>& xi) {
-    return (fluid_lo - xi).cwiseMax(xi - fluid_hi).cwiseMax(0.0).squaredNorm() < narrow2;
-  };
+  auto reaches_fluid = [&](const Vec<D>& xi) { return box_gap2<D>(fluid_lo, fluid_hi, xi, xi) < narrow2; };
 
   // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
   // the points, not on which thread builds it).

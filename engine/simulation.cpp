@@ -202,7 +202,7 @@ void Simulation<D>::build_graph() {
 
     // x and m packed, one 32-byte record a particle, for the density drift, whose batches then
     // load each lane's x_j and m_j at once (engine/pair_loop.hpp).
-    const bool routed_tension = model_.tait_tension == TaitTension::TensionKernel && model_.cohesion;
+    const bool routed_tension = model_.tension_routed();
     if (kdk) {
       position_mass_.resize(n);
       graph_.add("position_mass", [=, this] {
