@@ -3,7 +3,7 @@
 // are known together (an attraction: f_ji follows from f_ij). For each cluster ci and each
 // partner cj ≥ ci, cj's 8 positions and masses are loaded as whole batches, once for all of ci's
 // members; each member i then evaluates the frame (x_ij, r², the support test, 1/|x_ij| by the
-// Newton reciprocal square root of pair_loop.hpp) and the term against all 8 at once. The term
+// square root and division of pair_loop.hpp) and the term against all 8 at once. The term
 // returns {to i, to j}; i's parts are summed lane by lane over its partners in list order and
 // added once, j's parts are summed over ci's members in member order and added to cj's 8
 // contiguous fixed-point sums with one vector add a coordinate. Within ci itself only the pairs

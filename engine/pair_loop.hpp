@@ -6,7 +6,7 @@
 // segment in batches of 8 (kernels/simd.hpp): x_j gathered (or read with j's other fields from
 // PositionMass or PairState records, one load a lane; a term may read a second record, such as
 // PairMotion, the same way), r² and the support test lane by lane,
-// |x_ij| and 1/|x_ij| from one Newton reciprocal square root (no sqrt, no division), and the term
+// |x_ij| by the vector square root and 1/|x_ij| by one division (both correctly rounded), and the term
 // evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
 // added in a fixed order at the end, so the sum is the same on every instruction set and thread
 // count.
@@ -132,14 +132,15 @@ struct Pairs {
   }
 };
 
-// A frame's |x_ij| and 1/|x_ij| from its r², floored at floor2 (coincident particles), by the
-// Newton reciprocal square root: no sqrt, no division. `p` is Pairs here, ClusterPairs in
+// A frame's |x_ij| and 1/|x_ij| from its r², floored at floor2 (coincident particles): the vector
+// square root and one division, both correctly rounded, so every instruction set gives the same
+// bits. (A Newton reciprocal square root from a bit-trick guess, four dependent steps, measured
+// 20–35% slower per stage on today's loops: perf/RESULTS.md.) `p` is Pairs here, ClusterPairs in
 // cluster_loop.hpp.
 template <class Frame>
 inline void set_distance(Frame& p, double floor2) {
-  const Batch floored_r2 = kernels::larger(p.r2, Batch(floor2));
-  p.inverse_r = kernels::reciprocal_sqrt(floored_r2);
-  p.r = floored_r2 * p.inverse_r;
+  p.r = stdx::sqrt(kernels::larger(p.r2, Batch(floor2)));
+  p.inverse_r = 1.0 / p.r;
 }
 
 // acc += c in the lanes of `mask`.

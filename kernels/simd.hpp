@@ -6,7 +6,6 @@
 // std::simd). The width is fixed rather than native so that a pair loop sums its terms in the same
 // order whatever the instruction set: a portable and a native build give the same numbers.
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <experimental/simd>
 #if defined(__AVX512F__)
@@ -34,29 +33,6 @@ inline Batch positive_part(Batch x) {
 inline Batch larger(Batch a, const Batch& b) {
   stdx::where(a < b, a) = b;
   return a;
-}
-
-// 1/√x for x > 0 by multiplications alone: a first guess from the bits of x (the 64-bit constant
-// of Lomont 2003, relative error ≤ 3.5%), then four Newton steps y ← y (3/2 − x/2 · y²), each of
-// which squares the error (3.5% → 2e-3 → 5e-6 → 4e-11 → rounding, a few ulp). It replaces a
-// vector square root and a division, both long-latency on a 512-bit register (measured: the
-// cohesion loop gains 10%), and being plain IEEE arithmetic it gives the same bits on every
-// instruction set.
-inline constexpr std::int64_t reciprocal_sqrt_magic = 0x5FE6EB50C7B537A9;
-inline constexpr int reciprocal_sqrt_newton_steps = 4;
-inline Batch reciprocal_sqrt(const Batch& x) {
-  using Bits = stdx::rebind_simd_t<std::int64_t, Batch>;
-  const Bits bits = stdx::__proposed::simd_bit_cast<Bits>(x);
-  Batch y = stdx::__proposed::simd_bit_cast<Batch>(Bits(reciprocal_sqrt_magic) - (bits >> 1));
-  const Batch half_x = 0.5 * x;
-  for (int n = 0; n < reciprocal_sqrt_newton_steps; ++n) y = y * (1.5 - half_x * (y * y));
-  return y;
-}
-inline double reciprocal_sqrt(double x) {
-  double y = std::bit_cast<double>(reciprocal_sqrt_magic - (std::bit_cast<std::int64_t>(x) >> 1));
-  const double half_x = 0.5 * x;
-  for (int n = 0; n < reciprocal_sqrt_newton_steps; ++n) y = y * (1.5 - half_x * (y * y));
-  return y;
 }
 
 // mask ? a : b, lane by lane.

@@ -4,6 +4,7 @@
 // and per-entry state is read and written only for the pairs inside the support.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -67,6 +68,34 @@ TEST_CASE("pair loop: per-entry state is stored for the pairs inside the support
     if (e < 5) CHECK(per_entry[e] == doctest::Approx(r * r).epsilon(1e-14));
     else CHECK(per_entry[e] == -1.0);
   }
+}
+
+TEST_CASE("pair loop: |x_ij| is sqrt(r²) and 1/|x_ij| its reciprocal, correctly rounded, so every ISA agrees") {
+  // Irrational distances (k · 0.1 · √2 · (1 + 1e-3 k)) whose roundings differ from any
+  // approximation's; the floor only for coincident particles.
+  std::vector<Vec<2>> x{Vec<2>::Zero()};
+  for (int k = 1; k <= 11; ++k) x.emplace_back(0.1 * k * (1 + 1e-3 * k), 0.1 * k * (1 + 1e-3 * k));
+  x.emplace_back(Vec<2>::Zero());  // coincident with particle 0
+  NeighbourList list;
+  list.rows.assign(x.size(), {12, 12, 12, 12});
+  for (std::uint32_t k = 1; k <= 12; ++k) list.index.push_back(k);
+  list.rows[0] = {0, 0, 12, 12};
+  const double support = 2.0, support2 = support * support, floor2 = 1e-18 * support2;  // the loop's floor
+  std::size_t checked = 0;
+  gather_pairs<2>(
+      IndexRange{0, 1}, list, Segment::FluidNear, support, std::span<const Vec<2>>(x), every_particle,
+      [&](const Pairs<2>& p) {
+        for (std::size_t l = 0; l < batch_lanes; ++l) {
+          if (!p.inside[l]) continue;
+          const double r = std::sqrt(std::max(p.r2[l], floor2));
+          CHECK(p.r[l] == r);
+          CHECK(p.inverse_r[l] == 1.0 / r);
+          ++checked;
+        }
+        return Batch(0.0);
+      },
+      [](std::size_t, double) {});
+  CHECK(checked == 12);
 }
 
 TEST_CASE("pair loop: a Smallest contribution gives the minimum over the pairs inside only, +inf where none") {

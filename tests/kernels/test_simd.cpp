@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -78,18 +77,4 @@ TEST_CASE("simd: gather_records of 8 doubles transposes records[index[l]] into o
   const auto fields = sph::kernels::gather_records(records.data(), index.data());
   for (std::size_t f = 0; f < 8; ++f)
     for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
-}
-
-TEST_CASE("simd: the reciprocal square root is within 4 ulp of 1/sqrt over 30 decades, batch = scalar") {
-  // r² of neighbour pairs spans (1e-9 h)² to (4h)² for h from 1 µm to 0.1 m: 1e-30 … 1; test wider.
-  double worst = 0.0;
-  for (int start = 0; start < 4000; start += sph::kernels::batch_lanes) {
-    const Batch x([&](auto l) { return std::pow(10.0, -40.0 + 1e-2 * (start + static_cast<int>(l))); });
-    const Batch y = sph::kernels::reciprocal_sqrt(x);
-    for (int l = 0; l < sph::kernels::batch_lanes; ++l) {
-      CHECK(y[l] == sph::kernels::reciprocal_sqrt(x[l]));
-      worst = std::max(worst, std::abs(y[l] * std::sqrt(x[l]) - 1.0));
-    }
-  }
-  CHECK(worst < 4 * std::numeric_limits<double>::epsilon());  // measured: 1.5 ulp
 }

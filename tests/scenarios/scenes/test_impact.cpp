@@ -35,7 +35,12 @@
 // particle's neighbours come in another order: rounding only. 2D φ_max moved by +6.7e-11
 // (1.6889925677374 → 1.6889925678044), the spread's maximum by +2.7e-10, the noise peaks by
 // 1.4e-13 and 6.2e-13; 3D φ_max not at all, the noise peaks by 5e-16 and 3.5e-15; the checksums
-// changed, the step counts did not.
+// changed, the step counts did not. |x_ij| and 1/|x_ij| went back to the vector square root and a
+// division (correctly rounded; the Newton reciprocal square root was within 1.5 ulp), 20–35%
+// faster per stage on today's loops (perf/RESULTS.md): rounding only. 2D φ_max moved by −6.4e-11
+// (1.6889925678044 → 1.6889925677406), its time by +1.2e-13 ms, the spread's maximum by −2.7e-10,
+// the noise peaks by −1.9e-13 and −5.5e-14; 3D φ_max by −4e-16, the other values by at most
+// 2.3e-15; the checksums changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -76,14 +81,14 @@ void check_pins(const nlohmann::json& s, const Pins& pins) {
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  check_pins(run_impact(2, "0.08e-3"), {1.6889925678043594, 3.551485900564475, 1695, "4f752a3390d27207",
-                                        1.985119782069181, 0.024008918749567478, 0.02111434662173198});
+  check_pins(run_impact(2, "0.08e-3"), {1.6889925677406068, 3.551485900564594, 1695, "128d78a70d603cc9",
+                                        1.9851197817971065, 0.024008918749375437, 0.021114346621265705});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3255089455751623, 2.8473543921388536, 548, "513539aaa98603b5", 1.4193306467204978,
-                 0.04261416433106811, 0.03241270789546661});
+  check_pins(s, {1.3255089455751619, 2.847354392138855, 548, "48b7cbfe8e7cc469", 1.419330646720498,
+                 0.04261416433106834, 0.032412707895465444});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
