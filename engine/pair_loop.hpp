@@ -47,9 +47,10 @@ void pack_position_mass(IndexRange range, std::span<const Vec<D>> position, std:
   }
 }
 
-// x, m, ρ, p/ρ² and the density δ-SPH diffuses in one 64-byte record (x_0 … x_{D−1}, m, ρ, p/ρ²,
-// ρ − ρ̄ or ρ, zero padding): j's fields in the loops of the density gradient and the momentum
-// equation, packed once the step's pressures are known; their batches read them with one load a lane.
+// x, m, ρ, p/ρ², the density δ-SPH diffuses and the volume in one 64-byte record (x_0 … x_{D−1},
+// m, ρ, p/ρ², ρ − ρ̄ or ρ, V = m/ρ, zero padding in 2D): j's fields in the loops of the density
+// gradient and the momentum equation, packed once the step's pressures are known; their batches
+// read them with one load a lane. V_j packed is a division a particle instead of one a pair.
 using PairState = std::array<double, 8>;
 
 // `density_mean` empty: δ-SPH diffuses ρ itself.
@@ -62,6 +63,7 @@ void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::sp
     for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
     record[D] = mass[i], record[D + 1] = density[i], record[D + 2] = pressure_over_density2[i];
     record[D + 3] = density_mean.empty() ? density[i] : density[i] - density_mean[i];
+    record[D + 4] = mass[i] / density[i];
     out[i] = record;
   }
 }
@@ -101,6 +103,7 @@ struct Pairs {
   Batch mass_j;       // m_j: set only in a loop over PositionMass or PairState records
   Batch density_j, pressure_over_density2_j;  // ρ_j and p_j/ρ_j²: set only in a loop over PairState records
   Batch diffused_density_j;  // what δ-SPH diffuses (ρ_j or ρ_j − ρ̄_j): the same
+  Batch volume_j;            // V_j = m_j/ρ_j: the same
 
   Batch gather(std::span<const double> field) const { return kernels::gather(field.data(), j.data(), 1); }
   // j's fields from a second set of records (PairMotion): one load a lane, transposed.
@@ -229,7 +232,8 @@ template <int D, class Positions, class Active, class Term, class Finish>
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
           p.mass_j = fields[D];
           if constexpr (with_state)
-            p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2], p.diffused_density_j = fields[D + 3];
+            p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2], p.diffused_density_j = fields[D + 3],
+            p.volume_j = fields[D + 4];
         } else {
           p.xij = xi - p.gather(x);
         }

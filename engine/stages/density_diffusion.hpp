@@ -60,11 +60,11 @@ decltype(auto) with_diffusion_form(const DiffusionPart<D>& part, F&& f) {
 // One batch's term of D_i / (2 δ h c0), −V_j ψ_ij F r²/(r² + η²), as a one-part tuple to append
 // to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r. ψ_ij is
 // taken of the diffused density (ρ, or ρ − ρ̄ with a memory: p.diffused_density_j and i's);
-// Antuono's form reads the gradients ⟨∇ρ⟩_j and ⟨∇ρ⟩_i.
+// Antuono's form reads the gradients ⟨∇ρ⟩_j and ⟨∇ρ⟩_i. V_j and j's fields come with the batch
+// (PairState records).
 template <DiffusionTerm Form, int D>
-inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, const Batch& mass_j,
-                           const Batch& density_j, double diffused_density_i, const BatchVec<D>& gradient_j,
-                           const Vec<D>& gradient_i) {
+inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, double diffused_density_i,
+                           const BatchVec<D>& gradient_j, const Vec<D>& gradient_i) {
   if constexpr (Form == DiffusionTerm::Off) {
     return std::tuple<>{};
   } else {
@@ -76,7 +76,7 @@ inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, cons
     } else {
       psi -= part.model.hydrostatic() * p.xij[D - 1];
     }
-    return std::tuple{-(mass_j / density_j * psi * F * p.r2 / (p.r2 + part.model.eta2))};
+    return std::tuple{-(p.volume_j * psi * F * p.r2 / (p.r2 + part.model.eta2))};
   }
 }
 

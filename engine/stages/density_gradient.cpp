@@ -35,8 +35,7 @@ void density_gradient(IndexRange range, const NeighbourList& list, const Kernel&
   gather_pairs<D>(
       range, list, Segment::FluidNear, W.support(), state, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
-        const Batch density_j = p.density_j;
-        const Batch weight = p.mass_j / density_j * gradient_factor(W, p);  // V_j F
+        const Batch weight = p.volume_j * gradient_factor(W, p);  // V_j F
         // Σ V_j (ρ_j − ρ_i) F x_ij (of the density δ-SPH diffuses), and the lower triangle of −Σ V_j F x_ij x_ijᵀ.
         return [&]<std::size_t... k>(std::index_sequence<k...>) {
           return std::tuple{(weight * (p.diffused_density_j - state[p.i][D + 3])) * p.xij,

@@ -66,7 +66,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
             BatchVec<D> a = sum_form(p, F, mass_j);
             a += other_terms(p, m, F, mass_j, density_j);
             return std::tuple_cat(std::tuple{a, Smallest{p.r}},
-                                  diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[p.i][D + 3],
+                                  diffusion_term<Form>(p, diffusion, F, state[p.i][D + 3],
                                                        m.gradient_j, m.gradient_i));
           },
           [&](std::size_t i, const auto& sums) {
@@ -86,8 +86,8 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           const BatchVec<D> difference =
               (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
           return std::tuple_cat(std::tuple{other_terms(p, m, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
-                                           mass_j / density_j * W.W(p.r), Smallest{p.r}},
-                                diffusion_term<Form>(p, diffusion, F, mass_j, density_j, state[i][D + 3],
+                                           p.volume_j * W.W(p.r), Smallest{p.r}},
+                                diffusion_term<Form>(p, diffusion, F, state[i][D + 3],
                                                      m.gradient_j, m.gradient_i));
         },
         [&](std::size_t i, const auto& sums) {
