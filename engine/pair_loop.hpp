@@ -137,9 +137,9 @@ struct Pairs {
 
 // A frame's |x_ij| and 1/|x_ij| from its r², floored at floor2 (coincident particles): the vector
 // square root and one division, both correctly rounded, so every instruction set gives the same
-// bits. (A Newton reciprocal square root from a bit-trick guess, four dependent steps, measured
-// 20–35% slower per stage on today's loops: perf/RESULTS.md.) `p` is Pairs here, ClusterPairs in
-// cluster_loop.hpp.
+// bits. They replaced a Newton reciprocal square root (a bit-trick guess, four dependent steps),
+// which cut each pair stage's time by 20–37% (perf/RESULTS.md). `p` is Pairs here, ClusterPairs
+// in cluster_loop.hpp.
 template <class Frame>
 inline void set_distance(Frame& p, double floor2) {
   p.r = stdx::sqrt(kernels::larger(p.r2, Batch(floor2)));
