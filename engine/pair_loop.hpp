@@ -142,7 +142,7 @@ struct Pairs {
 // in cluster_loop.hpp.
 template <class Frame>
 inline void set_distance(Frame& p, double floor2) {
-  p.r = stdx::sqrt(kernels::larger(p.r2, Batch(floor2)));
+  p.r = kernels::square_root(kernels::larger(p.r2, Batch(floor2)));
   p.inverse_r = 1.0 / p.r;
 }
 

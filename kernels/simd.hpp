@@ -35,6 +35,17 @@ inline Batch larger(Batch a, const Batch& b) {
   return a;
 }
 
+// √x, lane by lane, correctly rounded. With AVX-512 the zero-masked form with every lane kept:
+// stdx::sqrt's starts from an undefined register, which GCC 12 reports as maybe-uninitialized
+// wherever it is inlined. The same instruction and bits either way.
+inline Batch square_root(const Batch& x) {
+#if defined(__AVX512F__)
+  return Batch(_mm512_maskz_sqrt_pd(0xFF, static_cast<__m512d>(x)));
+#else
+  return stdx::sqrt(x);
+#endif
+}
+
 // mask ? a : b, lane by lane.
 inline Batch select(const BatchMask& mask, Batch a, const Batch& b) {
   stdx::where(!mask, a) = b;

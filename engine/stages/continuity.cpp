@@ -28,9 +28,9 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
   gather_pairs<D>(
       range, list, Segment::Near, list_radius, position_mass, every_particle,
       [&](const Pairs<D>& p) {
-        const Batch before = cached ? p.load(pair_kernel)
-                                    : W.W(stdx::sqrt((p.xij - dt * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)))
-                                                         .squaredNorm()));
+        // W before the drift: cached, or at x_ij − Δt v_ij (the velocities gathered only then).
+        const auto drifted_back = [&] { return p.xij - dt * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)); };
+        const Batch before = cached ? p.load(pair_kernel) : W.W(kernels::square_root(drifted_back().squaredNorm()));
         const Batch after = W.W(p.r);  // 0 for skin entries: W vanishes past its support
         p.store(pair_kernel, after);
         return p.mass_j * (after - before);

@@ -120,7 +120,6 @@ TEST_CASE_TEMPLATE("cohesion energy and pair count on the cluster list equal the
   REQUIRE(pairs > 100.0 * static_cast<double>(p.count(engine::Kind::Fluid)));
   CHECK(engine::cohesion_pairs(sim) == pairs);  // a count: exact
   // The same ~1e7 terms of one sign in another order: rounding of order 1e-15 relative; 1e-12
-  // leaves room and still fails on any
-  // pair missed or counted once (≥ 1e-8 of the sum).
+  // leaves room and still fails on any pair missed or counted once (≥ 1e-8 of the sum).
   CHECK(engine::energy(sim).cohesion == doctest::Approx(potential).epsilon(1e-12));
 }

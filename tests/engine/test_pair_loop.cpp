@@ -71,8 +71,9 @@ TEST_CASE("pair loop: per-entry state is stored for the pairs inside the support
 }
 
 TEST_CASE("pair loop: |x_ij| is sqrt(r²) and 1/|x_ij| its reciprocal, correctly rounded, so every ISA agrees") {
-  // Irrational distances (k · 0.1 · √2 · (1 + 1e-3 k)) whose roundings differ from any
-  // approximation's; the floor only for coincident particles.
+  // Distances k · 0.1 · √2 · (1 + 1e-3 k), none a double, so an approximate square root (the
+  // Newton one this replaced was within 1.5 ulp) misses the rounding in some lane; the floor
+  // only for the coincident particle.
   std::vector<Vec<2>> x{Vec<2>::Zero()};
   for (int k = 1; k <= 11; ++k) x.emplace_back(0.1 * k * (1 + 1e-3 * k), 0.1 * k * (1 + 1e-3 * k));
   x.emplace_back(Vec<2>::Zero());  // coincident with particle 0
