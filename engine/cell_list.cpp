@@ -23,22 +23,20 @@ void CellListSearch<D>::do_build(std::span<const Vec<D>> points, double max_radi
   origin_ = lo;
   const std::size_t cells = grid_->cell_count();
   const auto fluid = [&](std::size_t i) { return kind.empty() || kind[i] == Kind::Fluid; };  // none given: one run
-  // Counting sort on (cell, fluid first): count each cell's fluid points and its others.
-  cell_start_.assign(cells + 1, 0);
-  others_start_.assign(cells, 0);
+  // Counting sort on (fluid first, cell): count each cell's fluid points and its others.
+  fluid_start_.assign(cells + 1, 0);
+  others_start_.assign(cells + 1, 0);
   cell_of_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     cell_of_[i] = static_cast<std::uint32_t>(grid_->linear(grid_->cell_of(points[i])));
-    ++cell_start_[cell_of_[i] + 1];
-    others_start_[cell_of_[i]] += fluid(i);
+    ++(fluid(i) ? fluid_start_ : others_start_)[cell_of_[i] + 1];
   }
-  for (std::size_t c = 0; c < cells; ++c) {
-    cell_start_[c + 1] += cell_start_[c];
-    others_start_[c] += cell_start_[c];
-  }
+  for (std::size_t c = 0; c < cells; ++c) fluid_start_[c + 1] += fluid_start_[c];
+  others_start_[0] = fluid_start_[cells];
+  for (std::size_t c = 0; c < cells; ++c) others_start_[c + 1] += others_start_[c];
   sorted_.resize(points.size());
   fill_.resize(2 * cells);  // the next free slot of each cell's fluid run and of its others' run
-  for (std::size_t c = 0; c < cells; ++c) fill_[2 * c] = cell_start_[c], fill_[2 * c + 1] = others_start_[c];
+  for (std::size_t c = 0; c < cells; ++c) fill_[2 * c] = fluid_start_[c], fill_[2 * c + 1] = others_start_[c];
   for (std::size_t i = 0; i < points.size(); ++i)
     sorted_[fill_[2 * cell_of_[i] + !fluid(i)]++] = static_cast<std::uint32_t>(i);
   for (int d = 0; d < D; ++d) {
@@ -66,10 +64,7 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
   };
   // |x_i − x_k|² summed over the coordinates in order, as Eigen's squaredNorm does.
   const kernels::Batch lane([](auto l) { return static_cast<double>(l); });
-  auto scan_cell = [&](const std::array<int, D>& c) {
-    const std::size_t index = grid_->linear(c);
-    const std::uint32_t first = among == Among::NotFluid ? others_start_[index] : cell_start_[index];
-    const std::uint32_t last = among == Among::Fluid ? others_start_[index] : cell_start_[index + 1];
+  auto scan = [&](std::uint32_t first, std::uint32_t last) {
     for (std::uint32_t k = first; k < last; k += kernels::batch_lanes) {
       const std::uint32_t count = std::min<std::uint32_t>(kernels::batch_lanes, last - k);
       const kernels::BatchMask present = lane < static_cast<double>(count);
@@ -87,13 +82,23 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
         if (inside[l] && sorted_[k + l] != i) out.push_back({sorted_[k + l], d2[l]});
     }
   };
-  std::array<int, D> c;
+  // The row of cells `c` (c[0] ignored) within reach g_row² across x: the cells along x whose slab
+  // is within reach are consecutive, and so are their points of each kind.
+  auto scan_row = [&](std::array<int, D> c, double g_row) {
+    int a = lo[0], b = hi[0];
+    while (a <= b && g_row + gap2(0, a) >= r2) ++a;
+    while (b >= a && g_row + gap2(0, b) >= r2) --b;
+    if (a > b) return;
+    c[0] = a;
+    const std::size_t first = grid_->linear(c), last = first + static_cast<std::size_t>(b - a) + 1;
+    if (among != Among::NotFluid) scan(fluid_start_[first], fluid_start_[last]);
+    if (among != Among::Fluid) scan(others_start_[first], others_start_[last]);
+  };
+  std::array<int, D> c{};
   if constexpr (D == 2) {
     for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1]) {
       const double g1 = gap2(1, c[1]);
-      if (g1 >= r2) continue;
-      for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
-        if (g1 + gap2(0, c[0]) < r2) scan_cell(c);
+      if (g1 < r2) scan_row(c, g1);
     }
   } else {
     for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2]) {
@@ -101,9 +106,7 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
       if (g2 >= r2) continue;
       for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1]) {
         const double g1 = g2 + gap2(1, c[1]);
-        if (g1 >= r2) continue;
-        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
-          if (g1 + gap2(0, c[0]) < r2) scan_cell(c);
+        if (g1 < r2) scan_row(c, g1);
       }
     }
   }

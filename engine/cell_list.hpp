@@ -1,10 +1,14 @@
 #pragma once
 // Cell-list neighbour search: points binned into cells of edge half the largest query radius
-// (counting sort, stable: each cell lists its fluid points in ascending index, then the others in
-// ascending index, so a query among one kind reads one contiguous run per cell). A query scans the
-// cells within ceil(radius / cell) of the point's own, skipping those whose nearest point is out
-// of reach: with half-radius cells that visits about 40% fewer candidates than radius-sized ones.
-// The candidates of a cell are tested 8 at a time (kernels/simd.hpp) and returned in cell order.
+// (counting sort, stable): the fluid points first, cell by cell in the grid's linear order (x
+// fastest), each cell's in ascending index, then the others the same way. A query scans the cells
+// within ceil(radius / cell) of the point's own, skipping those whose nearest point is out of
+// reach: with half-radius cells that visits about 40% fewer candidates than radius-sized ones.
+// The cells in reach along x in one row are consecutive, so a query among one kind reads each row
+// as one contiguous strip (GROMACS's layout) instead of cell by cell: 5 strips a query in 2D, 25
+// in 3D, instead of up to 21 and 93 cells. The candidates are tested 8 at a time
+// (kernels/simd.hpp) and returned in strip order; a query among all returns each strip's fluid
+// points, then its others.
 #include <array>
 #include <optional>
 
@@ -26,8 +30,9 @@ class CellListSearch final : public NeighbourSearch<D> {
   std::span<const Vec<D>> points_;
   std::optional<CellGrid<D>> grid_;
   Vec<D> origin_;  // lower corner of cell (0, ..., 0)
-  std::vector<std::uint32_t> cell_start_;  // points of cell c: sorted_[cell_start_[c] .. cell_start_[c+1])
-  std::vector<std::uint32_t> others_start_;  // its fluid points end, the others begin, at others_start_[c]
+  // Fluid points of cell c: sorted_[fluid_start_[c] .. fluid_start_[c + 1]); the others:
+  // sorted_[others_start_[c] .. others_start_[c + 1]), all after the last fluid point.
+  std::vector<std::uint32_t> fluid_start_, others_start_;
   std::vector<std::uint32_t> sorted_;
   // points_[sorted_[k]] coordinate by coordinate, so a query reads 8 candidates with one load a
   // coordinate and tests them in one batch

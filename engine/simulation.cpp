@@ -200,17 +200,15 @@ void Simulation<D>::build_graph() {
     }, {.reads = {"position", "rebuild_request"},
         .writes = particle_fields + Fields{"list", "clusters", "pair_kernel", "rebuild_request"}});
 
-    // x and m packed, one 32-byte record a particle, for the density drift, whose batches then
-    // load each lane's x_j and m_j at once (engine/pair_loop.hpp).
+    // x and m packed, one 32-byte record a particle, for the density drift or the continuity
+    // equation, whose batches then load each lane's x_j and m_j at once (engine/pair_loop.hpp).
     const bool routed_tension = model_.tension_routed();
-    if (kdk) {
-      position_mass_.resize(n);
-      graph_.add("position_mass", [=, this] {
-        for_blocks(n, [&](IndexRange r) {
-          pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
-        });
-      }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
-    }
+    position_mass_.resize(n);
+    graph_.add("position_mass", [=, this] {
+      for_blocks(n, [&](IndexRange r) {
+        pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
+      });
+    }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
     // x and m of each cluster as batches, for the once-per-pair cohesion (engine/cluster_loop.hpp).
     if (model_.cohesion_on_clusters()) {
       graph_.add("cluster_records", [=, this] {
@@ -221,7 +219,8 @@ void Simulation<D>::build_graph() {
       }, {.reads = {"position", "mass", "clusters"}, .writes = {"cluster_records"}});
     }
 
-    // Verlet integrates the density rate; kick-drift-kick drifts the density with the positions.
+    // Kick-drift-kick drifts the density with the positions; Verlet integrates the density rate
+    // (below, once the velocities are packed).
     if (kdk) {
       const double list_radius = model_.narrow_support() + model_.skin;
       graph_.add("density_update", [=, this] {
@@ -234,14 +233,6 @@ void Simulation<D>::build_graph() {
         pair_kernel_valid_ = true;
         check_finite("density_update", "density", particles_.density, 1);
       }, {.reads = {"step", "list", "kind", "position_mass", "velocity"}, .writes = {"density", "pair_kernel"}});
-    } else {
-      graph_.add("continuity", [=, this] {
-        for_blocks(n, [&](IndexRange r) {
-          continuity<D>(r, list_, W, particles_.position, particles_.velocity, particles_.mass,
-                        derivatives_.density_rate);
-        });
-        check_finite("continuity", "density rate", derivatives_.density_rate, 1);
-      }, {.reads = {"list", "position", "velocity", "mass"}, .writes = {"density_rate"}});
     }
 
     // Tait tension kept out of the pressure kernel (clipped, or routed through W̃), and the
@@ -307,6 +298,12 @@ void Simulation<D>::build_graph() {
       const auto gradient = renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient) : std::span<const Vec<D>>();
       for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, gradient, pair_motion_); });
     }, {.reads = {"velocity", "density_gradient"}, .writes = {"pair_motion"}});
+    if (!kdk) {
+      graph_.add("continuity", [=, this] {
+        for_blocks(n, [&](IndexRange r) { continuity<D>(r, list_, W, position_mass_, pair_motion_, derivatives_.density_rate); });
+        check_finite("continuity", "density rate", derivatives_.density_rate, 1);
+      }, {.reads = {"list", "position_mass", "pair_motion"}, .writes = {"density_rate"}});
+    }
 
     if (model_.needs_tension_density()) {
       graph_.add("tension_density", [=, this] {
@@ -351,14 +348,12 @@ void Simulation<D>::build_graph() {
         const WallFriction friction{model_.wall_viscosity, model_.eta2(), model_.wall_drag,
                                     model_.wall_artificial_viscosity, model_.c0, model_.h, tangential};
         for_blocks(n, [&](IndexRange r) {
-          wall_forces<D>(r, list_, W, friction, particles_.kind, particles_.position, particles_.velocity, particles_.mass, particles_.density,
-                         derivatives_.pressure_over_density2, derivatives_.wall_acceleration, derivatives_.drag_rate,
-                         drag_normal());
+          wall_forces<D>(r, list_, W, friction, particles_.kind, pair_state_, particles_.velocity,
+                         derivatives_.wall_acceleration, derivatives_.drag_rate, drag_normal());
         });
         check_finite("wall_forces", "acceleration", doubles(derivatives_.wall_acceleration), D);
         check_finite("wall_forces", "drag rate", derivatives_.drag_rate, 1);
-      }, {.reads = {"list", "kind", "position", "velocity", "mass", "density", "pressure_over_density2"},
-          .writes = {"wall_acceleration", "drag_rate", "drag_normal"}});
+      }, {.reads = {"list", "kind", "pair_state", "velocity"}, .writes = {"wall_acceleration", "drag_rate", "drag_normal"}});
       contributions.push_back(derivatives_.wall_acceleration);
       contribution_fields.push_back("wall_acceleration");
     }

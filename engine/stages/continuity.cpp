@@ -9,12 +9,16 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
-                std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                std::span<const double> mass, std::span<double> density_rate) {
+                std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                std::span<double> density_rate) {
   gather_pairs<D>(
-      range, list, Segment::Near, W.support(), position, every_particle,
+      range, list, Segment::Near, W.support(), position_mass, every_particle,
       [&](const Pairs<D>& p) {  // eq. 1
-        return p.gather(mass) * gradient_factor(W, p) * (BatchVec<D>(velocity[p.i]) - p.gather(velocity)).dot(p.xij);
+        const auto velocity_j = p.gather(motion);
+        BatchVec<D> vij;
+        for (int d = 0; d < D; ++d)
+          vij[d] = motion[p.i][static_cast<std::size_t>(d)] - velocity_j[static_cast<std::size_t>(d)];
+        return p.mass_j * gradient_factor(W, p) * vij.dot(p.xij);
       },
       [&](std::size_t i, double rate) { density_rate[i] = rate; });
 }
@@ -43,9 +47,8 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
-  template void continuity<D, K>(IndexRange, const NeighbourList&, const K&,                    \
-                                 std::span<const Vec<D>>, std::span<const Vec<D>>,              \
-                                 std::span<const double>, std::span<double>);                \
+  template void continuity<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const PositionMass>, \
+                                 std::span<const PairMotion<D>>, std::span<double>);                       \
   template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
                                              double, double, bool, std::span<const Kind>,        \
                                              std::span<const PositionMass>, std::span<const Vec<D>>, \

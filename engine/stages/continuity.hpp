@@ -1,7 +1,9 @@
 #pragma once
 // Stage: the continuity equation (eq. 1), dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij, for fluid particles
 // (fluid and wall neighbours) and wall particles (fluid neighbours: the dynamic boundary
-// condition lets wall density, hence wall pressure, rise as fluid approaches).
+// condition lets wall density, hence wall pressure, rise as fluid approaches). x and m come packed
+// (PositionMass), v too (the first D fields of PairMotion): two record loads a lane instead of
+// 2D + 1 hardware gathers.
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -11,8 +13,8 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
-                std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                std::span<const double> mass, std::span<double> density_rate);
+                std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                std::span<double> density_rate);
 
 // Stage: eq. 1 integrated exactly along a drift. While positions drift with constant velocities,
 // dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij = d/dt Σ_j m_j W(|x_ij(t)|), so over a drift of Δt

@@ -10,29 +10,28 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
-                 const WallFriction& friction, std::span<const Kind> kind,
-                 std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                 std::span<const double> mass, std::span<const double> density,
-                 std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
+                 const WallFriction& friction, std::span<const Kind> kind, std::span<const PairState> state,
+                 std::span<const Vec<D>> velocity, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate, std::span<Vec<D>> drag_normal) {
   // The sums: the pressure (and artificial viscosity) acceleration, the drag rate λ_i (1/s) and
   // Σ_wall V_j ∇_i W_ij, which points into the wall.
   gather_pairs<D>(
-      range, list, Segment::WallNear, W.support(), position,
+      range, list, Segment::WallNear, W.support(), state,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
         const std::size_t i = p.i;
-        const Batch F = gradient_factor(W, p), mass_j = p.gather(mass), density_j = p.gather(density);
-        const Batch push_only_j = kernels::positive_part(p.gather(pressure_over_density2));
+        const double density_i = state[i][D + 1];
+        const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
+        const Batch push_only_j = kernels::positive_part(p.pressure_over_density2_j);
         BatchVec<D> pressure_acceleration =
-            pressure_term(mass_j, std::max(pressure_over_density2[i], 0.0), push_only_j, F) * p.xij;
+            pressure_term(mass_j, std::max(state[i][D + 2], 0.0), push_only_j, F) * p.xij;
         if (friction.alpha > 0)
           pressure_acceleration += artificial_viscosity_term(mass_j, friction.alpha, friction.c0, friction.h,
-                                                             BatchVec<D>(velocity[i]).dot(p.xij), p.r2, density[i],
+                                                             BatchVec<D>(velocity[i]).dot(p.xij), p.r2, density_i,
                                                              density_j, friction.eta2, F) * p.xij;
         const Batch drag_rate =
-            -morris_viscosity_term(mass_j, friction.nu_wall, F, p.r2, density[i], density_j, friction.eta2);
-        const BatchVec<D> into_wall = friction.tangential ? (mass_j / density_j * F) * p.xij : BatchVec<D>();
+            -morris_viscosity_term(mass_j, friction.nu_wall, F, p.r2, density_i, density_j, friction.eta2);
+        const BatchVec<D> into_wall = friction.tangential ? (p.volume_j * F) * p.xij : BatchVec<D>();
         return std::tuple{pressure_acceleration, drag_rate, into_wall};
       },
       [&](std::size_t i, const std::tuple<Vec<D>, double, Vec<D>>& sums) {
@@ -55,12 +54,9 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
-  template void wall_forces<D, K>(IndexRange, const NeighbourList&, const K&,                   \
-                                  const WallFriction&, std::span<const Kind>,                   \
-                                  std::span<const Vec<D>>, std::span<const Vec<D>>,             \
-                                  std::span<const double>, std::span<const double>,             \
-                                  std::span<const double>, std::span<Vec<D>>, std::span<double>, \
-                                  std::span<Vec<D>>);
+  template void wall_forces<D, K>(IndexRange, const NeighbourList&, const K&, const WallFriction&,      \
+                                  std::span<const Kind>, std::span<const PairState>, std::span<const Vec<D>>, \
+                                  std::span<Vec<D>>, std::span<double>, std::span<Vec<D>>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

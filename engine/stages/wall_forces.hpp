@@ -16,6 +16,7 @@
 
 #include "engine/model.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
 
 namespace sph::engine {
 
@@ -27,12 +28,11 @@ struct WallFriction {
   bool tangential = false;
 };
 
+// x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState): one load a lane.
 template <int D, class Kernel>
 void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
-                 const WallFriction& friction, std::span<const Kind> kind,
-                 std::span<const Vec<D>> position, std::span<const Vec<D>> velocity,
-                 std::span<const double> mass, std::span<const double> density,
-                 std::span<const double> pressure_over_density2, std::span<Vec<D>> acceleration,
+                 const WallFriction& friction, std::span<const Kind> kind, std::span<const PairState> state,
+                 std::span<const Vec<D>> velocity, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate, std::span<Vec<D>> drag_normal);
 
 }  // namespace sph::engine

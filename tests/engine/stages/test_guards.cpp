@@ -3,7 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <limits>
+#include <vector>
 
+#include "engine/stages/guards.hpp"
 #include "support/command.hpp"
 
 using sph::test::sphdrop;
@@ -55,4 +58,23 @@ TEST_CASE("guard: a time step below its floor stops the run and names the limiti
   CHECK(r.err.find("the time step collapsed at step") != std::string::npos);
   CHECK(r.err.find("limited by the acoustic criterion") != std::string::npos);
   std::filesystem::remove_all(out);
+}
+
+TEST_CASE("guard: first_non_finite finds the lowest particle with ±inf or NaN, and only those") {
+  using sph::engine::first_non_finite;
+  using sph::engine::no_particle;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Finite extremes (the largest, the smallest subnormal, −0) are not flagged.
+  std::vector<double> v(3 * 37, 1.0);
+  v[5] = std::numeric_limits<double>::max(), v[6] = -std::numeric_limits<double>::denorm_min(), v[7] = -0.0;
+  CHECK(first_non_finite({0, 37}, v, 3) == no_particle);
+  CHECK(first_non_finite({0, 111}, v, 1) == no_particle);
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), inf, -inf}) {
+    auto w = v;
+    w[3 * 20 + 2] = bad, w[3 * 31] = bad;  // particles 20 (its last coordinate) and 31
+    CHECK(first_non_finite({0, 37}, w, 3) == 20);
+    CHECK(first_non_finite({21, 37}, w, 3) == 31);  // a range's own lowest
+    CHECK(first_non_finite({0, 20}, w, 3) == no_particle);
+    CHECK(first_non_finite({0, 111}, w, 1) == 62);
+  }
 }
