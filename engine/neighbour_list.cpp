@@ -1,6 +1,7 @@
 #include "neighbour_list.hpp"
 
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <limits>
@@ -28,11 +29,12 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
     if (kind[i] == Kind::Fluid) fluid_lo = fluid_lo.cwiseMin(x[i]), fluid_hi = fluid_hi.cwiseMax(x[i]);
   auto reaches_fluid = [&](const Vec<D>& xi) { return box_gap2<D>(fluid_lo, fluid_hi, xi, xi) < narrow2; };
 
+  auto& scratch = workspace.scratch;
+  scratch.resize(std::max<std::size_t>(scratch.size(), static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
   // Pass 1: each block gathers its rows locally (deterministic: a block's content depends only on
   // the points, not on which thread builds it).
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    auto& found = workspace.found.local();
-    auto& wide_only = workspace.wide_only.local();
+    auto& [found, wide_only] = scratch[static_cast<std::size_t>(tbb::this_task_arena::current_thread_index())];
     auto& blk = local[b];
     const std::size_t first = b * block_size, last = std::min(n, first + block_size);
     blk.rows.resize(last - first);
@@ -65,6 +67,11 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       row.end = blk.index.size();
     }
   });
+
+  std::size_t most_found = 0, most_wide_only = 0;
+  for (const auto& [found, wide_only] : scratch)
+    most_found = std::max(most_found, found.capacity()), most_wide_only = std::max(most_wide_only, wide_only.capacity());
+  for (auto& [found, wide_only] : scratch) found.reserve(most_found), wide_only.reserve(most_wide_only);
 
   // Pass 2: scan block sizes to global offsets. Pass 3: copy blocks into place.
   auto& block_offset = workspace.block_offset;

@@ -16,8 +16,6 @@
 // Wall–wall pairs are absent: wall particles do not move, so they add nothing to each other's
 // density rate, and cohesion (the wide cut-off) acts between fluid particles only (MODEL.md fact 2).
 // The radii include the skin; stages still test the kernel support.
-#include <oneapi/tbb/enumerable_thread_specific.h>
-
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -57,18 +55,23 @@ struct NeighbourList {
 
 // What a build gathers before it lays the list out: rows and entries per block of particles,
 // each thread's query results. Kept from one build to the next, so a warm rebuild allocates
-// nothing.
+// nothing: a thread's scratch is a slot of its own (by its arena index), and after each build
+// every slot holds room for the largest query any thread has met, so a thread that first joins a
+// later build (the scheduler's choice) allocates nothing either.
 struct NeighbourListWorkspace {
   struct Block {
     std::vector<NeighbourList::Row> rows;  // offsets local to the block
     std::vector<std::uint32_t> index;
   };
+  struct Scratch {
+    std::vector<Neighbour> found;  // a query's results
+    // A fluid row's wide-only partners, set aside in the pass over the query's results that
+    // appends the near ones.
+    std::vector<std::uint32_t> wide_only;
+  };
   std::vector<Block> blocks;
   std::vector<std::uint64_t> block_offset;
-  tbb::enumerable_thread_specific<std::vector<Neighbour>> found;
-  // A fluid row's wide-only partners, set aside in the pass over the query's results that
-  // appends the near ones.
-  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wide_only;
+  std::vector<Scratch> scratch;  // one per thread slot of the arena
 };
 
 // Builds `out` from `search` (already built over `x` and `kind`): narrow_radius serves the pressure kernel,

@@ -298,12 +298,6 @@ void Simulation<D>::build_graph() {
       const auto gradient = renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient) : std::span<const Vec<D>>();
       for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, gradient, pair_motion_); });
     }, {.reads = {"velocity", "density_gradient"}, .writes = {"pair_motion"}});
-    if (!kdk) {
-      graph_.add("continuity", [=, this] {
-        for_blocks(n, [&](IndexRange r) { continuity<D>(r, list_, W, position_mass_, pair_motion_, derivatives_.density_rate); });
-        check_finite("continuity", "density rate", derivatives_.density_rate, 1);
-      }, {.reads = {"list", "position_mass", "pair_motion"}, .writes = {"density_rate"}});
-    }
 
     if (model_.needs_tension_density()) {
       graph_.add("tension_density", [=, this] {
@@ -317,17 +311,26 @@ void Simulation<D>::build_graph() {
     const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
     const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
     const TensileControl control{model_.tait_tension == TaitTension::Difference};
+    auto fluid_density_rate = [=, this] { return kdk ? std::span<double>() : std::span<double>(derivatives_.density_rate); };
     graph_.add("fluid_forces", [=, this] {
       const DiffusionPart<D> diffusion_part = diffusion();
       for_blocks(n, [&](IndexRange r) {
         fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, pair_state_, pair_motion_,
                         particles_.pressure, derivatives_.tension_over_density2, diffusion_part,
-                        derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner);
+                        derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner, fluid_density_rate());
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
       if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
     }, {.reads = {"list", "kind", "pair_state", "pair_motion", "pressure", "tension_over_density2"},
-        .writes = {"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"}});
+        .writes = Fields{"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"} + (kdk ? Fields{} : Fields{"density_rate"})});
+    if (!kdk) {  // Verlet's density rate: the fluid pairs' sum above, the pairs with a wall particle here
+      graph_.add("continuity", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          add_wall_continuity<D>(r, list_, W, particles_.kind, position_mass_, pair_motion_, derivatives_.density_rate);
+        });
+        check_finite("continuity", "density rate", derivatives_.density_rate, 1);
+      }, {.reads = {"list", "kind", "position_mass", "pair_motion", "density_rate"}, .writes = {"density_rate"}});
+    }
     if (diffusion_on && !kdk) {  // Verlet integrates the rate: add the diffusion to it
       graph_.add("add_density_diffusion", [=, this] {
         for_blocks(n, [&](IndexRange r) {

@@ -8,19 +8,21 @@
 namespace sph::engine {
 
 template <int D, class Kernel>
-void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
-                std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
-                std::span<double> density_rate) {
-  gather_pairs<D>(
-      range, list, Segment::Near, W.support(), position_mass, every_particle,
-      [&](const Pairs<D>& p) {  // eq. 1
-        const auto velocity_j = p.gather(motion);
-        BatchVec<D> vij;
-        for (int d = 0; d < D; ++d)
-          vij[d] = motion[p.i][static_cast<std::size_t>(d)] - velocity_j[static_cast<std::size_t>(d)];
-        return p.mass_j * gradient_factor(W, p) * vij.dot(p.xij);
-      },
-      [&](std::size_t i, double rate) { density_rate[i] = rate; });
+void add_wall_continuity(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
+                         std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                         std::span<double> density_rate) {
+  const auto term = [&](const Pairs<D>& p) {  // eq. 1
+    const auto velocity_j = p.gather(motion);
+    BatchVec<D> vij;
+    for (int d = 0; d < D; ++d)
+      vij[d] = motion[p.i][static_cast<std::size_t>(d)] - velocity_j[static_cast<std::size_t>(d)];
+    return p.mass_j * gradient_factor(W, p) * vij.dot(p.xij);
+  };
+  const auto of_kind = [&](Kind k) { return [&, k](std::size_t i) { return kind[i] == k; }; };
+  gather_pairs<D>(range, list, Segment::WallNear, W.support(), position_mass, of_kind(Kind::Fluid), term,
+                  [&](std::size_t i, double rate) { if (kind[i] == Kind::Fluid) density_rate[i] += rate; });
+  gather_pairs<D>(range, list, Segment::FluidNear, W.support(), position_mass, of_kind(Kind::Wall), term,
+                  [&](std::size_t i, double rate) { if (kind[i] == Kind::Wall) density_rate[i] = rate; });
 }
 
 template <int D, class Kernel>
@@ -47,8 +49,9 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
-  template void continuity<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const PositionMass>, \
-                                 std::span<const PairMotion<D>>, std::span<double>);                       \
+  template void add_wall_continuity<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const Kind>,  \
+                                          std::span<const PositionMass>, std::span<const PairMotion<D>>,      \
+                                          std::span<double>);                                                 \
   template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
                                              double, double, bool, std::span<const Kind>,        \
                                              std::span<const PositionMass>, std::span<const Vec<D>>, \

@@ -1,9 +1,12 @@
 #pragma once
 // Stage: the continuity equation (eq. 1), dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij, for fluid particles
 // (fluid and wall neighbours) and wall particles (fluid neighbours: the dynamic boundary
-// condition lets wall density, hence wall pressure, rise as fluid approaches). x and m come packed
-// (PositionMass), v too (the first D fields of PairMotion): two record loads a lane instead of
-// 2D + 1 hardware gathers.
+// condition lets wall density, hence wall pressure, rise as fluid approaches), as Verlet
+// integrates it. The fluid pairs' sum comes from the fluid-force stage's loop, which shares their
+// x_j, v_j, m_j and kernel gradient (stages/fluid_forces.hpp) and leaves it in `density_rate`
+// (zero for wall particles); this stage adds the pairs with a wall particle: a fluid particle's
+// wall partners, a wall particle's fluid partners. x and m come packed (PositionMass), v too (the
+// first D fields of PairMotion).
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -12,9 +15,9 @@
 namespace sph::engine {
 
 template <int D, class Kernel>
-void continuity(IndexRange range, const NeighbourList& list, const Kernel& W,
-                std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
-                std::span<double> density_rate);
+void add_wall_continuity(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
+                         std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                         std::span<double> density_rate);
 
 // Stage: eq. 1 integrated exactly along a drift. While positions drift with constant velocities,
 // dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij = d/dt Σ_j m_j W(|x_ij(t)|), so over a drift of Δt

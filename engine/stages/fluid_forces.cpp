@@ -1,6 +1,7 @@
 #include "fluid_forces.hpp"
 
 #include <tuple>
+#include <type_traits>
 
 #include "engine/pair_loop.hpp"
 #include "engine/pair_terms.hpp"
@@ -14,7 +15,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const Kind> kind, std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                   std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
-                  std::span<double> nearest_fluid_partner) {
+                  std::span<double> nearest_fluid_partner, std::span<double> density_rate) {
   const auto density = [&](std::size_t i) { return state[i][D + 1]; };
   const double stress_scale = -stress.epsilon;  // R = ε |min(p, 0)|/ρ² = −ε min(p, 0)/ρ²
   const auto fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
@@ -34,10 +35,9 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
     return m;
   };
   // Everything but the pressure: viscosity, and the artificial stress where it is on.
-  const auto other_terms = [&](const Pairs<D>& p, const Motion& m, const Batch& F, const Batch& mass_j,
+  const auto other_terms = [&](const Pairs<D>& p, const BatchVec<D>& vij, const Batch& F, const Batch& mass_j,
                                const Batch& density_j) {
     const std::size_t i = p.i;
-    const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
     BatchVec<D> a;
     if (stress.epsilon > 0) {
       const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
@@ -54,24 +54,39 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
   const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
     return pressure_term(mass_j, state[p.i][D + 2], p.pressure_over_density2_j, F) * p.xij;
   };
-  // The two pressure forms below, each with δ-SPH's term (or none) appended to its contributions.
-  with_diffusion_form(diffusion, [&](auto form) {
+  // Eq. 1 over the fluid pairs, m_j F v_ij · x_ij, where the density rate is asked for (Verlet):
+  // a one-part tuple appended to the contributions, or an empty one.
+  const auto rate_term = [&]<bool Rate>(std::bool_constant<Rate>, const Batch& F, const Batch& mass_j,
+                                        const BatchVec<D>& vij, const Pairs<D>& p) {
+    if constexpr (Rate) return std::tuple{mass_j * F * vij.dot(p.xij)};
+    else return std::tuple<>{};
+  };
+  // The two pressure forms below, each with the density rate and δ-SPH's term (or none) appended
+  // to its contributions, in that order.
+  const auto with_rate = [&](auto f) {
+    if (density_rate.empty()) f(std::false_type{});
+    else f(std::true_type{});
+  };
+  with_diffusion_form(diffusion, [&](auto form) { with_rate([&](auto rate) {
     constexpr DiffusionTerm Form = decltype(form)::value;
+    constexpr bool Rate = decltype(rate)::value;
     if (!control.enabled) {
       gather_pairs<D>(
           range, list, Segment::FluidNear, W.support(), state, fluid,
           [&](const Pairs<D>& p) {
             const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
             const Motion m = motion_of(p);
+            const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
             BatchVec<D> a = sum_form(p, F, mass_j);
-            a += other_terms(p, m, F, mass_j, density_j);
-            return std::tuple_cat(std::tuple{a, Smallest{p.r}},
+            a += other_terms(p, vij, F, mass_j, density_j);
+            return std::tuple_cat(std::tuple{a, Smallest{p.r}}, rate_term(rate, F, mass_j, vij, p),
                                   diffusion_term<Form>(p, diffusion, F, state[p.i][D + 3],
                                                        m.gradient_j, m.gradient_i));
           },
           [&](std::size_t i, const auto& sums) {
             acceleration[i] = std::get<0>(sums);
             nearest_fluid_partner[i] = std::get<1>(sums);
+            if constexpr (Rate) density_rate[i] = std::get<2>(sums);
             store_diffusion<Form>(diffusion, i, sums);
           });
       return;
@@ -85,8 +100,10 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           const Motion m = motion_of(p);
           const BatchVec<D> difference =
               (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
-          return std::tuple_cat(std::tuple{other_terms(p, m, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
+          const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
+          return std::tuple_cat(std::tuple{other_terms(p, vij, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
                                            p.volume_j * W.W(p.r), Smallest{p.r}},
+                                rate_term(rate, F, mass_j, vij, p),
                                 diffusion_term<Form>(p, diffusion, F, state[i][D + 3],
                                                      m.gradient_j, m.gradient_i));
         },
@@ -96,9 +113,10 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           const double concentration = std::get<3>(sums) + state[i][D] / density(i) * W.W(0.0);  // C_i
           const bool inside = concentration >= control.interior || !list.of(i, Segment::WallNear).empty();
           acceleration[i] = others + (pressure[i] < 0.0 && inside ? difference : sum);
+          if constexpr (Rate) density_rate[i] = std::get<5>(sums);
           store_diffusion<Form>(diffusion, i, sums);
         });
-  });
+  }); });
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
@@ -107,7 +125,8 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                    const TensileControl&, std::span<const Kind>,                 \
                                    std::span<const PairState>, std::span<const PairMotion<D>>,   \
                                    std::span<const double>, std::span<const double>,            \
-                                   const DiffusionPart<D>&, std::span<Vec<D>>, std::span<double>);
+                                   const DiffusionPart<D>&, std::span<Vec<D>>, std::span<double>,  \
+                                   std::span<double>);
 SPH_FOR_EACH_PRESSURE_KERNEL(SPH_INSTANTIATE)
 
 }  // namespace sph::engine

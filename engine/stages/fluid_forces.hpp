@@ -3,10 +3,12 @@
 // where α > 0, Monaghan's artificial viscosity instead, on the pressure kernel, and optionally
 // Monaghan's artificial stress. Writes the acceleration of fluid particles (wall particles get
 // zero) and, from the same pairs, each fluid particle's nearest fluid partner within the kernel's
-// support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp), and,
+// support (m, +∞ where none), which the shift's pair gate reads (stages/particle_shift.hpp);
 // where δ-SPH is on, each fluid particle's density diffusion rate D_i over the same pairs
-// (stages/density_diffusion.hpp). x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState),
-// v and ⟨∇ρ⟩ too (PairMotion).
+// (stages/density_diffusion.hpp); where `density_rate` is given (Verlet), eq. 1's sum over the
+// fluid pairs, m_j F v_ij · x_ij (wall particles get zero), as DualSPHysics sums it in its force
+// interaction: the continuity stage adds the pairs with a wall particle (stages/continuity.hpp).
+// x, m, ρ and p/ρ² come packed (engine/pair_loop.hpp, PairState), v and ⟨∇ρ⟩ too (PairMotion).
 #include <span>
 
 #include "density_diffusion.hpp"
@@ -45,6 +47,6 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                   std::span<const Kind> kind, std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                   std::span<const double> pressure, std::span<const double> tension_over_density2,
                   const DiffusionPart<D>& diffusion, std::span<Vec<D>> acceleration,
-                  std::span<double> nearest_fluid_partner);
+                  std::span<double> nearest_fluid_partner, std::span<double> density_rate = {});
 
 }  // namespace sph::engine

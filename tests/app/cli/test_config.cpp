@@ -15,7 +15,7 @@ nlohmann::json summary_of(const std::filesystem::path& out) {
 }
 }  // namespace
 
-TEST_CASE("params.toml repeats a run to the same checksum; --set overrides it") {
+TEST_CASE("params.toml repeats a run to the same checksum, and --set overrides it") {
   const auto first = sph::test::scratch_folder("config-a"), second = sph::test::scratch_folder("config-b"),
              third = sph::test::scratch_folder("config-c");
   REQUIRE(sph::test::sphdrop("run drop-on-wall --dim 2 --quiet --set t_end=3e-4 --set adhesion=0.2 --set k=auto --out " +

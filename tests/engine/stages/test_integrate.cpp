@@ -16,9 +16,13 @@ using engine::Vec;
 namespace {
 // A 2D drop (R = 0.5 mm, 314 particles) without viscosity, set oscillating in mode 2 by the
 // potential flow v = A (x, −y), |v|max = A R = 0.046 m/s: a deformation of about 5% of R. Its
-// Rayleigh period is 2π/√(6σ/(ρR³)) = 3.4 ms.
+// Rayleigh period is 2π/√(6σ/(ρR³)) = 3.4 ms. Without δ-SPH and the shift, which the scene has
+// on by default and neither of which conserves energy: with them the total energy falls by 0.64
+// of the initial kinetic energy in 3 periods (measured 2026-12-21). A ';' in the test's name kept
+// it out of ctest until then, so its failure went unseen.
 engine::Simulation<2> oscillating_drop(const char* integrator, const char* cfl) {
-  auto setup = test::relaxed_scene<2>("still-drop", {{"nu", "0"}, {"integrator", integrator}, {"cfl", cfl}});
+  auto setup = test::relaxed_scene<2>(
+      "still-drop", {{"nu", "0"}, {"delta_sph", "0"}, {"shifting", "0"}, {"integrator", integrator}, {"cfl", cfl}});
   const double A = 93.0;  // 1/s
   for (std::size_t i = 0; i < setup.particles.size(); ++i) {
     const auto& x = setup.particles.position[i];
@@ -41,7 +45,7 @@ double energy_drift(const char* integrator, const char* cfl, int periods) {
 }
 }  // namespace
 
-TEST_CASE("energy: kick-drift-kick conserves it on an undamped oscillating drop; Verlet does not") {
+TEST_CASE("energy: kick-drift-kick conserves it on an undamped oscillating drop, and Verlet does not") {
   // Kinetic + Tait internal + cohesion pair potential is conserved by the semi-discrete equations
   // (continuity density, symmetric pressure, pairwise cohesion), so any drift is the integrator's.
   // Measured: kick-drift-kick drifts by ~1e-3 of the initial kinetic energy over 3 periods at
@@ -83,7 +87,7 @@ Slide slide(const char* drag, const char* nu_wall, double dt) {
 }
 }  // namespace
 
-TEST_CASE("wall drag: explicit blows up above its stability limit, implicit does not; they agree at small dt") {
+TEST_CASE("wall drag: explicit blows up above its stability limit, implicit does not: they agree at small dt") {
   // With ν' = 1 m²/s the wall drag is the stiffest term. The explicit drag enters each half kick
   // of the kick-drift-kick step as v ← v (1 − λΔt/2): stable while λ_max Δt < 4. λ_max is read
   // off the implicit run (the same λ, applied exactly).

@@ -15,10 +15,12 @@ TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
   // error (by 7e-13) moved when each row's fluid partners were re-ordered, j < i first
   // (engine/neighbour_list.hpp), and again (by 7e-13) when that split went and the partners
   // came in the search's order: the sums run in another order; and (by 2.3e-13) when |x_ij| and
-  // 1/|x_ij| went from a Newton reciprocal square root to sqrt and a division (pair_loop.hpp).
+  // 1/|x_ij| went from a Newton reciprocal square root to sqrt and a division (pair_loop.hpp);
+  // and (by 2.0e-13) when the density rate's fluid pairs were summed in the fluid-force loop and
+  // its wall pairs apart (stages/continuity.hpp): two partial sums added instead of one.
   CHECK(s["steps"].get<int>() == 1951);
-  CHECK(s["checksum"].get<std::string>() == "bcce61e892ff69b8");
-  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796166182).epsilon(1e-9));
+  CHECK(s["checksum"].get<std::string>() == "3ea66651e61103c6");
+  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796186522).epsilon(1e-9));
 }
 
 TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {
