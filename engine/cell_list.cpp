@@ -1,6 +1,7 @@
 #include "cell_list.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "kernels/simd.hpp"
@@ -78,8 +79,14 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
       }
       const kernels::BatchMask inside = present && d2 < r2;
       if (kernels::stdx::none_of(inside)) continue;
-      for (std::uint32_t l = 0; l < count; ++l)
-        if (inside[l] && sorted_[k + l] != i) out.push_back({sorted_[k + l], d2[l]});
+      // The kept lanes as bits, visited lowest first: one loop exit to predict a batch instead of
+      // a branch per candidate, which is mispredicted about as often as not.
+      unsigned kept = 0;
+      for (int l = 0; l < kernels::batch_lanes; ++l) kept |= static_cast<unsigned>(inside[l]) << l;
+      for (; kept != 0; kept &= kept - 1) {
+        const int l = std::countr_zero(kept);
+        if (sorted_[k + l] != i) out.push_back({sorted_[k + l], d2[l]});
+      }
     }
   };
   // The row of cells `c` (c[0] ignored) within reach g_row² across x: the cells along x whose slab

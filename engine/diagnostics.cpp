@@ -32,8 +32,8 @@ Vec<D> vector_sum_over(std::size_t n, Body&& body) {
 }
 // The cluster records of the current positions (the step's own may predate its drift).
 template <int D>
-std::vector<ClusterRecord<D>> current_cluster_records(const Simulation<D>& sim) {
-  std::vector<ClusterRecord<D>> records(sim.clusters().clusters());
+AlignedVector<ClusterRecord<D>> current_cluster_records(const Simulation<D>& sim) {
+  AlignedVector<ClusterRecord<D>> records(sim.clusters().clusters());
   for_blocks(records.size(), block_clusters, [&](IndexRange r) {
     pack_cluster_records<D>(r, sim.clusters(), sim.particles().position, sim.particles().mass, records);
   });

@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "aligned_vector.hpp"
 #include "batch_vec.hpp"
 
 namespace sph::engine {
@@ -29,7 +30,7 @@ namespace sph::engine {
 template <int D>
 class FixedPointSum {
  public:
-  using Part = std::array<std::vector<std::int64_t>, D>;  // part[d][i]
+  using Part = std::array<AlignedVector<std::int64_t>, D>;  // part[d][i], 8 lanes a cache line
 
   // Readies n zero sums for terms and sums no larger than `bound` in magnitude. Every thread's
   // part is allocated here, on the first call (and when n grows past what it held), never inside

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "aligned_vector.hpp"
 #include "cluster_list.hpp"
 #include "fixed_point_sum.hpp"
 #include "io/binary_stream.hpp"
@@ -106,11 +107,11 @@ class Simulation {
   double cluster_edge_ = 0.0;  // m: 8^(1/D) particle spacings
   ClusterList clusters_;
   ClusterListWorkspace<D> cluster_workspace_;
-  std::vector<ClusterRecord<D>> cluster_records_;
+  AlignedVector<ClusterRecord<D>> cluster_records_;
   FixedPointSum<D> cohesion_sums_;
-  std::vector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
-  std::vector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
-  std::vector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for the force loop
+  AlignedVector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
+  AlignedVector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
+  AlignedVector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for the force loop
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;
