@@ -49,14 +49,15 @@ TEST_CASE("energy: kick-drift-kick conserves it on an undamped oscillating drop,
   // Kinetic + Tait internal + cohesion pair potential is conserved by the semi-discrete equations
   // (continuity density, symmetric pressure, pairwise cohesion), so any drift is the integrator's.
   // Measured: kick-drift-kick drifts by ~1e-3 of the initial kinetic energy over 3 periods at
-  // cfl 0.2 (5e-3 at cfl 0.4); 2% leaves room for particle-noise differences between machines,
+  // cfl 0.2 (5e-3 at cfl 0.4; −1.4e-4 on 2026-12-21); 2% leaves room for particle-noise
+  // differences between machines,
   // while a first-order density update, the scheme's natural mistake, gains ~10 within 3 periods.
   const double kdk = energy_drift("kdk", "0.2", 3);
   const double verlet = energy_drift("verlet", "0.2", 3);
   MESSAGE("energy drift over 3 periods / initial kinetic energy: kdk " << kdk << ", verlet " << verlet);
   CHECK(std::abs(kdk) < 0.02);
   // Verlet with the corrector every 40 steps gains energy (MODEL.md pitfalls; measured ×3 within 3
-  // periods, growing exponentially): the reason kick-drift-kick is the default.
+  // periods, growing exponentially; ×16 on 2026-12-21): the reason kick-drift-kick is the default.
   CHECK((std::isnan(verlet) || verlet > 10 * std::abs(kdk)));
 }
 
