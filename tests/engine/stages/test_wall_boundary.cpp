@@ -8,6 +8,7 @@
 #include "engine/stages/wall_forces.hpp"
 #include "engine/stages/wall_pressure.hpp"
 #include "kernels/quintic_mod.hpp"
+#include "support/pair_state.hpp"
 
 using namespace sph;
 using engine::Kind;
@@ -22,14 +23,6 @@ engine::NeighbourList fluid_above_wall_particle() {
   list.index = {1};
   list.rows = {{0, 1, 1, 1}, {1, 1, 1, 1}};
   return list;
-}
-
-// The particles' x, m, ρ and p/ρ² as the wall-force stage reads them (PairState records).
-std::vector<engine::PairState> packed(const std::vector<Vec<3>>& x, const std::vector<double>& mass,
-                                      const std::vector<double>& rho, const std::vector<double>& p_rho2) {
-  std::vector<engine::PairState> state(x.size());
-  engine::pack_pair_state<3>({0, x.size()}, x, mass, rho, p_rho2, {}, state);
-  return state;
 }
 }  // namespace
 
@@ -69,7 +62,7 @@ TEST_CASE("tangential wall friction: the drag leaves the normal velocity alone")
   std::vector<Vec<3>> a(2), normal(2);
   std::vector<double> drag(2);
   const engine::WallFriction friction{1e-2, 0.01 * h * h, engine::WallDrag::Implicit, 0, 0, 0, true};
-  engine::wall_forces<3>({0, 2}, list, W, friction, kind, packed(x, mass, rho, p_rho2), v, a, drag, normal);
+  engine::wall_forces<3>({0, 2}, list, W, friction, kind, test::pair_state<3>(x, mass, rho, p_rho2), v, a, drag, normal);
   // The normal points from the wall particle to the fluid one (one wall partner).
   const Vec<3> n = (x[0] - x[1]).normalized();
   CHECK((normal[0] - n).norm() < 1e-12);
@@ -102,7 +95,7 @@ TEST_CASE("artificial viscosity against the wall: Monaghan's term on approach, n
     const std::vector<Vec<3>> v{velocity, Vec<3>::Zero()};
     std::vector<Vec<3>> a(2), normal(2);
     std::vector<double> drag(2);
-    engine::wall_forces<3>({0, 2}, list, W, friction, kind, packed(x, mass, rho, p_rho2), v, a, drag, normal);
+    engine::wall_forces<3>({0, 2}, list, W, friction, kind, test::pair_state<3>(x, mass, rho, p_rho2), v, a, drag, normal);
     return a[0];
   };
   const Vec<3> xij = x[0] - x[1], approach(0.4, 0.0, -0.5);
