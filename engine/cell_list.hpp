@@ -5,8 +5,8 @@
 // within ceil(radius / cell) of the point's own, skipping those whose nearest point is out of
 // reach: with half-radius cells that visits about 40% fewer candidates than radius-sized ones.
 // The cells in reach along x in one row are consecutive, so a query among one kind reads each row
-// as one contiguous strip (GROMACS's layout) instead of cell by cell: 5 strips a query in 2D, 25
-// in 3D, instead of up to 21 and 93 cells. The candidates are tested 8 at a time
+// as one contiguous strip instead of cell by cell: for a point at its cell's centre 5 strips in 2D
+// instead of 21 cells, 21 in 3D instead of 81. The candidates are tested 8 at a time
 // (kernels/simd.hpp) and returned in strip order; a query among all returns each strip's fluid
 // points, then its others.
 #include <array>
