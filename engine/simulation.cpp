@@ -200,15 +200,17 @@ void Simulation<D>::build_graph() {
     }, {.reads = {"position", "rebuild_request"},
         .writes = particle_fields + Fields{"list", "clusters", "pair_kernel", "rebuild_request"}});
 
-    // x and m packed, one 32-byte record a particle, for the density drift or the continuity
-    // equation, whose batches then load each lane's x_j and m_j at once (engine/pair_loop.hpp).
+    // x and m packed, one 32-byte record a particle, for the density drift, whose batches then
+    // load each lane's x_j and m_j at once (engine/pair_loop.hpp).
     const bool routed_tension = model_.tension_routed();
-    position_mass_.resize(n);
-    graph_.add("position_mass", [=, this] {
-      for_blocks(n, [&](IndexRange r) {
-        pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
-      });
-    }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
+    if (kdk) {
+      position_mass_.resize(n);
+      graph_.add("position_mass", [=, this] {
+        for_blocks(n, [&](IndexRange r) {
+          pack_position_mass<D>(r, particles_.position, particles_.mass, position_mass_);
+        });
+      }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
+    }
     // x and m of each cluster as batches, for the once-per-pair cohesion (engine/cluster_loop.hpp).
     if (model_.cohesion_on_clusters()) {
       graph_.add("cluster_records", [=, this] {
@@ -326,10 +328,10 @@ void Simulation<D>::build_graph() {
     if (!kdk) {  // Verlet's density rate: the fluid pairs' sum above, the pairs with a wall particle here
       graph_.add("continuity", [=, this] {
         for_blocks(n, [&](IndexRange r) {
-          add_wall_continuity<D>(r, list_, W, particles_.kind, position_mass_, pair_motion_, derivatives_.density_rate);
+          add_wall_continuity<D>(r, list_, W, particles_.kind, pair_state_, pair_motion_, derivatives_.density_rate);
         });
         check_finite("continuity", "density rate", derivatives_.density_rate, 1);
-      }, {.reads = {"list", "kind", "position_mass", "pair_motion", "density_rate"}, .writes = {"density_rate"}});
+      }, {.reads = {"list", "kind", "pair_state", "pair_motion", "density_rate"}, .writes = {"density_rate"}});
     }
     if (diffusion_on && !kdk) {  // Verlet integrates the rate: add the diffusion to it
       graph_.add("add_density_diffusion", [=, this] {

@@ -9,7 +9,7 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void add_wall_continuity(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
-                         std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                         std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                          std::span<double> density_rate) {
   const auto term = [&](const Pairs<D>& p) {  // eq. 1
     const auto velocity_j = p.gather(motion);
@@ -19,9 +19,9 @@ void add_wall_continuity(IndexRange range, const NeighbourList& list, const Kern
     return p.mass_j * gradient_factor(W, p) * vij.dot(p.xij);
   };
   const auto of_kind = [&](Kind k) { return [&, k](std::size_t i) { return kind[i] == k; }; };
-  gather_pairs<D>(range, list, Segment::WallNear, W.support(), position_mass, of_kind(Kind::Fluid), term,
+  gather_pairs<D>(range, list, Segment::WallNear, W.support(), state, of_kind(Kind::Fluid), term,
                   [&](std::size_t i, double rate) { if (kind[i] == Kind::Fluid) density_rate[i] += rate; });
-  gather_pairs<D>(range, list, Segment::FluidNear, W.support(), position_mass, of_kind(Kind::Wall), term,
+  gather_pairs<D>(range, list, Segment::FluidNear, W.support(), state, of_kind(Kind::Wall), term,
                   [&](std::size_t i, double rate) { if (kind[i] == Kind::Wall) density_rate[i] = rate; });
 }
 
@@ -50,7 +50,7 @@ void continuity_along_drift(IndexRange range, const NeighbourList& list, const K
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
   template void add_wall_continuity<D, K>(IndexRange, const NeighbourList&, const K&, std::span<const Kind>,  \
-                                          std::span<const PositionMass>, std::span<const PairMotion<D>>,      \
+                                          std::span<const PairState>, std::span<const PairMotion<D>>,         \
                                           std::span<double>);                                                 \
   template void continuity_along_drift<D, K>(IndexRange, const NeighbourList&, const K&, double,  \
                                              double, double, bool, std::span<const Kind>,        \

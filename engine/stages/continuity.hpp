@@ -5,8 +5,8 @@
 // integrates it. The fluid pairs' sum comes from the fluid-force stage's loop, which shares their
 // x_j, v_j, m_j and kernel gradient (stages/fluid_forces.hpp) and leaves it in `density_rate`
 // (zero for wall particles); this stage adds the pairs with a wall particle: a fluid particle's
-// wall partners, a wall particle's fluid partners. x and m come packed (PositionMass), v too (the
-// first D fields of PairMotion).
+// wall partners, a wall particle's fluid partners. x and m come from the PairState records the
+// force loop reads, v from the first D fields of PairMotion.
 #include <span>
 
 #include "engine/neighbour_list.hpp"
@@ -16,7 +16,7 @@ namespace sph::engine {
 
 template <int D, class Kernel>
 void add_wall_continuity(IndexRange range, const NeighbourList& list, const Kernel& W, std::span<const Kind> kind,
-                         std::span<const PositionMass> position_mass, std::span<const PairMotion<D>> motion,
+                         std::span<const PairState> state, std::span<const PairMotion<D>> motion,
                          std::span<double> density_rate);
 
 // Stage: eq. 1 integrated exactly along a drift. While positions drift with constant velocities,

@@ -99,7 +99,7 @@ std::vector<std::string> graph_of(const std::string& scene, const test::Override
 
 TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs") {
   // Kick-drift-kick drifts the density in `density_update` (no separate continuity rate).
-  // (`position_mass` packs x and m for the density drift or Verlet's continuity, `cluster_records` those of each
+  // (`position_mass` packs x and m for the density drift, `cluster_records` those of each
   // cluster for the once-per-pair cohesion, `pair_state` x, m, ρ and p/ρ² for the density
   // gradient and the fluid forces, `pair_motion` v and ⟨∇ρ⟩ for the fluid forces.)
   const std::vector<std::string> kdk_core{"accelerations", "density_update", "equation_of_state", "fluid_forces",
@@ -152,21 +152,21 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
   CHECK(graph_of<2>("drop-on-wall", {{"tait_tension", "clip"}, {"artificial_stress", "0.2"},
                                      {"wall_friction", "tangential"}}) ==
         drop({"cluster_records", "cohesion", "gravity", "wall_forces"}));
-  // The Verlet graph has one update stage and no density drift stage; its continuity equation
-  // reads x and m packed (`position_mass`) and v from `pair_motion`.
+  // The Verlet graph has one update stage and no density drift stage; its continuity stage reads
+  // the force loop's records (`pair_state`, `pair_motion`).
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}}) ==
         sorted({"accelerations", "cluster_records", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
-                "pair_motion", "pair_state", "position_mass", "time_step", "verlet_update"}));
+                "pair_motion", "pair_state", "time_step", "verlet_update"}));
   // Verlet without cohesion packs no cluster records.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}, {"sigma", "0"}}) ==
         sorted({"accelerations", "continuity", "equation_of_state", "fluid_forces", "neighbours", "pair_motion",
-                "pair_state", "position_mass", "time_step", "verlet_update"}));
+                "pair_state", "time_step", "verlet_update"}));
   // Verlet integrates the diffusion as part of the density rate; the running mean and the shift
   // close its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
         sorted({"accelerations", "add_density_diffusion", "apply_shift", "cluster_records", "cohesion", "continuity",
                 "density_gradient", "density_mean", "equation_of_state", "fluid_forces", "neighbours",
-                "pair_motion", "pair_state", "particle_shift", "position_mass", "time_step", "verlet_update"}));
+                "pair_motion", "pair_state", "particle_shift", "time_step", "verlet_update"}));
 }
 
 TEST_CASE_TEMPLATE("1 and 2 threads give bitwise-identical states", V, Vec<2>, Vec<3>) {

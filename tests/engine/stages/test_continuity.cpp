@@ -43,8 +43,6 @@ TEST_CASE("Verlet's density rate: the force loop's fluid pairs plus the wall pai
   cells.build(x, W.support() + skin, kind);
   engine::NeighbourList list;
   engine::build_neighbour_list<2>(cells, x, kind, W.support() + skin, 0.0, list);
-  std::vector<engine::PositionMass> position_mass(n);
-  engine::pack_position_mass<2>({0, n}, x, mass, position_mass);
   const auto state = test::pair_state<2>(x, mass, rho, std::vector<double>(n, 0.0));
   const auto motion = test::pair_motion<2>(v);
 
@@ -68,7 +66,7 @@ TEST_CASE("Verlet's density rate: the force loop's fluid pairs plus the wall pai
     std::vector<Vec<2>> acceleration(n);
     engine::fluid_forces<2>({0, n}, list, W, {1e-6, 0.01 * h * h}, {}, {control}, kind, state, motion,
                             std::vector<double>(n, 0.0), {}, {}, acceleration, nearest, rate);
-    engine::add_wall_continuity<2>({0, n}, list, W, kind, position_mass, motion, rate);
+    engine::add_wall_continuity<2>({0, n}, list, W, kind, state, motion, rate);
     std::size_t wall_rows = 0, fluid_rows_with_wall = 0;
     for (std::size_t i = 0; i < n; ++i) {
       CAPTURE(i);

@@ -29,6 +29,6 @@ TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {
   auto names = sim.graph().node_names();
   std::sort(names.begin(), names.end());
   CHECK(names == std::vector<std::string>{"accelerations", "continuity", "equation_of_state", "fluid_forces", "gravity",
-                                          "neighbours", "pair_motion", "pair_state", "position_mass", "time_step", "verlet_update",
+                                          "neighbours", "pair_motion", "pair_state", "time_step", "verlet_update",
                                           "wall_forces"});
 }
