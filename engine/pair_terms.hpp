@@ -16,10 +16,12 @@ inline auto pressure_term(const auto& mass_j, const auto& p_over_rho2_i, const a
 
 // Morris et al. (1997) laminar viscosity (eq. 3): the coefficient of v_ij in
 // m_j 4ν (x_ij · ∇_i W_ij) / ((ρ_i + ρ_j)(r² + η²)), with x_ij · ∇_i W_ij = F r².
-// F < 0, so the coefficient is ≤ 0: it damps the relative velocity.
+// F < 0, so the coefficient is ≤ 0: it damps the relative velocity. The division is of the
+// denominator alone, which is known as soon as r² is: it runs beside the square root and the
+// kernel instead of after them, at the end of the pair's chain.
 inline auto morris_viscosity_term(const auto& mass_j, double nu, const auto& F, const auto& r2,
                                   const auto& rho_i, const auto& rho_j, double eta2) {
-  return 4.0 * mass_j * nu * F * r2 / ((rho_i + rho_j) * (r2 + eta2));
+  return 4.0 * mass_j * nu * F * r2 * (1.0 / ((rho_i + rho_j) * (r2 + eta2)));
 }
 
 // Monaghan (1992) artificial viscosity, the option peer codes use for the dam break: the

@@ -76,7 +76,8 @@ inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, cons
     } else {
       psi -= part.model.hydrostatic() * p.xij[D - 1];
     }
-    return std::tuple{-(p.volume_j * psi * F * p.r2 / (p.r2 + part.model.eta2))};
+    // 1/(r² + η²) as soon as r² is known, off the end of the chain (as in morris_viscosity_term).
+    return std::tuple{-(p.volume_j * psi * F * p.r2 * (1.0 / (p.r2 + part.model.eta2)))};
   }
 }
 

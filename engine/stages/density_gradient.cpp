@@ -25,6 +25,30 @@ constexpr auto lower_triangle() {
     for (int row = column; row < D; ++row) entries[k++] = {row, column};
   return entries;
 }
+
+// x = L⁻¹ g for a symmetric D×D matrix L through its adjugate (Cramer's rule), or zero where L is
+// too close to singular: a few products where Eigen's LDLT and std::pow took a fifth of the
+// stage's time in 2D (perf/RESULTS.md). Past the determinant test the adjugate is as accurate as
+// the factorisation.
+template <int D>
+Vec<D> solve_symmetric(const Eigen::Matrix<double, D, D>& L, const Vec<D>& g) {
+  const double scale = L.trace() / D;
+  Eigen::Matrix<double, D, D> adjugate;
+  if constexpr (D == 2) {
+    adjugate << L(1, 1), -L(0, 1), -L(0, 1), L(0, 0);
+  } else {
+    adjugate(0, 0) = L(1, 1) * L(2, 2) - L(1, 2) * L(1, 2);
+    adjugate(0, 1) = adjugate(1, 0) = L(0, 2) * L(1, 2) - L(0, 1) * L(2, 2);
+    adjugate(0, 2) = adjugate(2, 0) = L(0, 1) * L(1, 2) - L(0, 2) * L(1, 1);
+    adjugate(1, 1) = L(0, 0) * L(2, 2) - L(0, 2) * L(0, 2);
+    adjugate(1, 2) = adjugate(2, 1) = L(0, 1) * L(0, 2) - L(0, 0) * L(1, 2);
+    adjugate(2, 2) = L(0, 0) * L(1, 1) - L(0, 1) * L(0, 1);
+  }
+  const double determinant = L.row(0).dot(adjugate.col(0));
+  const double scale_d = D == 2 ? scale * scale : scale * scale * scale;
+  if (!(scale > 0.0) || determinant < singular_share * scale_d) return Vec<D>::Zero();
+  return adjugate * g / determinant;
+}
 }  // namespace
 
 template <int D, class Kernel>
@@ -49,9 +73,7 @@ void density_gradient(IndexRange range, const NeighbourList& list, const Kernel&
         [&]<std::size_t... k>(std::index_sequence<k...>) {
           ((L(lower[k].first, lower[k].second) = L(lower[k].second, lower[k].first) = std::get<k + 1>(sums)), ...);
         }(Entries{});
-        const double scale = L.trace() / D;
-        if (!(scale > 0.0) || L.determinant() < singular_share * std::pow(scale, D)) return;
-        gradient[i] = L.ldlt().solve(std::get<0>(sums));
+        gradient[i] = solve_symmetric<D>(L, std::get<0>(sums));
       });
 }
 

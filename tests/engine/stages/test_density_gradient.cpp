@@ -64,6 +64,37 @@ TEST_CASE("renormalised density gradient: exact for a linear density, inside and
   }
 }
 
+TEST_CASE("renormalised density gradient in 3D: exact for a linear density in a jittered block, at its faces, edges and corners") {
+  // A 7 × 7 × 7 block, jittered so that no L_i is diagonal (every entry of the 3 × 3 solve counts).
+  const kernels::QuinticMod<3> W(h);
+  const Vec<3> slope3(3e4, -5e4, 2e4);  // kg/m⁴
+  std::vector<Vec<3>> x;
+  unsigned state = 12345;
+  const auto jitter = [&] { state = state * 1103515245u + 12345u; return 0.2 * dx * ((state >> 16) / 32768.0 - 1.0); };
+  for (int a = 0; a < 7; ++a)
+    for (int b = 0; b < 7; ++b)
+      for (int c = 0; c < 7; ++c) x.emplace_back(a * dx + jitter(), b * dx + jitter(), -c * dx + jitter());
+  const std::size_t n = x.size();
+  std::vector<double> mass(n, 1000.0 * dx * dx * dx), density;
+  for (const auto& xi : x) density.push_back(1000.0 + slope3.dot(xi));
+  engine::NeighbourList list;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t begin = list.index.size();
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && (x[i] - x[j]).norm() < W.support()) list.index.push_back(static_cast<std::uint32_t>(j));
+    list.rows.push_back({begin, begin, list.index.size(), list.index.size()});
+  }
+  std::vector<Vec<3>> gradient(n);
+  engine::density_gradient<3>({0, n}, list, W, std::vector<Kind>(n, Kind::Fluid),
+                              test::pair_state<3>(x, mass, density, std::vector<double>(n, 0.0)), gradient);
+  // As in 2D: rounding only, against sums of terms ~ρ/h.
+  const auto at = [](int a, int b, int c) { return static_cast<std::size_t>((a * 7 + b) * 7 + c); };
+  for (const auto i : {at(3, 3, 3), at(3, 3, 0), at(0, 3, 0), at(0, 0, 0), at(6, 6, 6)}) {
+    CAPTURE(i);
+    CHECK((gradient[i] - slope3).norm() < 1e-9 * slope3.norm());
+  }
+}
+
 TEST_CASE("renormalised density gradient: a particle with one partner gets none") {
   const kernels::QuinticMod<2> W(h);
   engine::NeighbourList list;
