@@ -34,21 +34,27 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
     }
     return m;
   };
-  // Everything but the pressure: viscosity, and the artificial stress where it is on.
-  const auto other_terms = [&](const Pairs<D>& p, const BatchVec<D>& vij, const Batch& F, const Batch& mass_j,
-                               const Batch& density_j) {
+  // Everything but the pressure: viscosity, and the artificial stress where it is on. `Plain`
+  // (Morris's viscosity, no artificial stress: every drop scene) leaves the other branches out of
+  // the loop at compile time: tested per batch, they cost the dam break's force loop 12%.
+  const bool plain = !(stress.epsilon > 0) && !(viscosity.alpha > 0);
+  const auto other_terms = [&]<bool Plain>(std::bool_constant<Plain>, const Pairs<D>& p, const BatchVec<D>& vij,
+                                           const Batch& F, const Batch& mass_j, const Batch& density_j) {
     const std::size_t i = p.i;
     BatchVec<D> a;
-    if (stress.epsilon > 0) {
-      const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
-      a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
-                         stress_scale * p.gather(tension_over_density2) * f2 * f2, F) * p.xij;
+    if constexpr (!Plain) {
+      if (stress.epsilon > 0) {
+        const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
+        a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
+                           stress_scale * p.gather(tension_over_density2) * f2 * f2, F) * p.xij;
+      }
+      if (viscosity.alpha > 0) {
+        a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
+                                       density(i), density_j, viscosity.eta2, F) * p.xij;
+        return a;
+      }
     }
-    if (viscosity.alpha > 0)
-      a += artificial_viscosity_term(mass_j, viscosity.alpha, viscosity.c0, viscosity.h, vij.dot(p.xij), p.r2,
-                                     density(i), density_j, viscosity.eta2, F) * p.xij;
-    else
-      a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij;
+    a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij;
     return a;
   };
   const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
@@ -62,12 +68,15 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
     else return std::tuple<>{};
   };
   // The two pressure forms below, each with the density rate and δ-SPH's term (or none) appended
-  // to its contributions, in that order.
-  const auto with_rate = [&](auto f) {
-    if (density_rate.empty()) f(std::false_type{});
-    else f(std::true_type{});
+  // to its contributions, in that order; the diffusion form, the rate and `plain` chosen at
+  // compile time.
+  const auto with_flag = [](bool flag, auto f) {
+    if (flag) f(std::true_type{});
+    else f(std::false_type{});
   };
-  with_diffusion_form(diffusion, [&](auto form) { with_rate([&](auto rate) {
+  with_diffusion_form(diffusion, [&](auto form) {
+  with_flag(!density_rate.empty(), [&](auto rate) {
+  with_flag(plain, [&](auto plain_terms) {
     constexpr DiffusionTerm Form = decltype(form)::value;
     constexpr bool Rate = decltype(rate)::value;
     if (!control.enabled) {
@@ -78,7 +87,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
             const Motion m = motion_of(p);
             const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
             BatchVec<D> a = sum_form(p, F, mass_j);
-            a += other_terms(p, vij, F, mass_j, density_j);
+            a += other_terms(plain_terms, p, vij, F, mass_j, density_j);
             return std::tuple_cat(std::tuple{a, Smallest{p.r}}, rate_term(rate, F, mass_j, vij, p),
                                   diffusion_term<Form>(p, diffusion, F, state[p.i][D + 3],
                                                        m.gradient_j, m.gradient_i));
@@ -101,7 +110,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           const BatchVec<D> difference =
               (-mass_j * (p.gather(pressure) - pressure[i]) / (density(i) * density_j) * F) * p.xij;
           const BatchVec<D> vij = BatchVec<D>(m.velocity_i) - m.velocity_j;
-          return std::tuple_cat(std::tuple{other_terms(p, vij, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
+          return std::tuple_cat(std::tuple{other_terms(plain_terms, p, vij, F, mass_j, density_j), sum_form(p, F, mass_j), difference,
                                            p.volume_j * W.W(p.r), Smallest{p.r}},
                                 rate_term(rate, F, mass_j, vij, p),
                                 diffusion_term<Form>(p, diffusion, F, state[i][D + 3],
@@ -116,7 +125,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
           if constexpr (Rate) density_rate[i] = std::get<5>(sums);
           store_diffusion<Form>(diffusion, i, sums);
         });
-  }); });
+  }); }); });
 }
 
 #define SPH_INSTANTIATE(D, K)                                                                    \
