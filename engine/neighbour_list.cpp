@@ -24,10 +24,16 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
   local.resize(blocks);
   // A wall row holds fluid partners only, so a wall particle farther than the narrow radius from
   // the fluid's bounding box has none: its query is skipped (most of a wide wall, away from the drop).
+  // Likewise a fluid particle farther than it from the wall's box has no wall partner (the upper
+  // half of a drop above a plate): its query among the others is skipped.
   Vec<D> fluid_lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), fluid_hi = -fluid_lo;
-  for (std::size_t i = 0; i < n; ++i)
+  Vec<D> wall_lo = fluid_lo, wall_hi = fluid_hi;
+  for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == Kind::Fluid) fluid_lo = fluid_lo.cwiseMin(x[i]), fluid_hi = fluid_hi.cwiseMax(x[i]);
+    else if (kind[i] == Kind::Wall) wall_lo = wall_lo.cwiseMin(x[i]), wall_hi = wall_hi.cwiseMax(x[i]);
+  }
   auto reaches_fluid = [&](const Vec<D>& xi) { return box_gap2<D>(fluid_lo, fluid_hi, xi, xi) < narrow2; };
+  auto reaches_wall = [&](const Vec<D>& xi) { return box_gap2<D>(wall_lo, wall_hi, xi, xi) < narrow2; };
 
   auto& scratch = workspace.scratch;
   scratch.resize(std::max<std::size_t>(scratch.size(), static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
@@ -49,7 +55,7 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       wide_only.clear();
       const bool fluid_row = kind[i] == Kind::Fluid, wide_row = fluid_row && wide_radius > narrow_radius;
       if (!fluid_row && !reaches_fluid(x[i])) continue;
-      if (fluid_row) {
+      if (fluid_row && reaches_wall(x[i])) {
         found.clear();
         search.neighbours(i, narrow_radius, found, Among::NotFluid);
         for (const auto& [j, d2] : found)
