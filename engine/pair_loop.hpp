@@ -147,7 +147,7 @@ inline void set_distance(Frame& p, double floor2) {
 }
 
 // acc += c in the lanes of `mask`.
-inline void accumulate(Batch& acc, const BatchMask& mask, const Batch& c) { stdx::where(mask, acc) += c; }
+inline void accumulate(Batch& acc, const BatchMask& mask, const Batch& c) { kernels::masked_add(acc, mask, c); }
 template <int D>
 inline void accumulate(BatchVec<D>& acc, const BatchMask& mask, const BatchVec<D>& c) {
   for (int d = 0; d < D; ++d) accumulate(acc[d], mask, c[d]);
@@ -164,7 +164,7 @@ struct Smallest {
   Batch value = Batch(std::numeric_limits<double>::infinity());
 };
 inline void accumulate(Smallest& acc, const BatchMask& mask, const Smallest& c) {
-  stdx::where(mask, acc.value) = stdx::min(acc.value, c.value);
+  kernels::masked_min(acc.value, mask, c.value);
 }
 
 // A contribution counted into `Bins` bins (a radial distribution, say): the term sets `bin`, each
