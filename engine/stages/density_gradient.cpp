@@ -29,25 +29,28 @@ constexpr auto lower_triangle() {
 // x = L⁻¹ g for a symmetric D×D matrix L through its adjugate (Cramer's rule), or zero where L is
 // too close to singular: a few products where Eigen's LDLT and std::pow took a fifth of the
 // stage's time in 2D (perf/RESULTS.md). Past the determinant test the adjugate is as accurate as
-// the factorisation.
+// the factorisation. Written out in scalars: Eigen's products use FMA where the target has it,
+// which would make a native build's bits differ from a portable one's.
 template <int D>
 Vec<D> solve_symmetric(const Eigen::Matrix<double, D, D>& L, const Vec<D>& g) {
   const double scale = L.trace() / D;
-  Eigen::Matrix<double, D, D> adjugate;
+  Vec<D> x;
+  double determinant;
   if constexpr (D == 2) {
-    adjugate << L(1, 1), -L(0, 1), -L(0, 1), L(0, 0);
+    determinant = L(0, 0) * L(1, 1) - L(0, 1) * L(0, 1);
+    x << L(1, 1) * g[0] - L(0, 1) * g[1], L(0, 0) * g[1] - L(0, 1) * g[0];
   } else {
-    adjugate(0, 0) = L(1, 1) * L(2, 2) - L(1, 2) * L(1, 2);
-    adjugate(0, 1) = adjugate(1, 0) = L(0, 2) * L(1, 2) - L(0, 1) * L(2, 2);
-    adjugate(0, 2) = adjugate(2, 0) = L(0, 1) * L(1, 2) - L(0, 2) * L(1, 1);
-    adjugate(1, 1) = L(0, 0) * L(2, 2) - L(0, 2) * L(0, 2);
-    adjugate(1, 2) = adjugate(2, 1) = L(0, 1) * L(0, 2) - L(0, 0) * L(1, 2);
-    adjugate(2, 2) = L(0, 0) * L(1, 1) - L(0, 1) * L(0, 1);
+    const double c00 = L(1, 1) * L(2, 2) - L(1, 2) * L(1, 2), c01 = L(0, 2) * L(1, 2) - L(0, 1) * L(2, 2),
+                 c02 = L(0, 1) * L(1, 2) - L(0, 2) * L(1, 1), c11 = L(0, 0) * L(2, 2) - L(0, 2) * L(0, 2),
+                 c12 = L(0, 1) * L(0, 2) - L(0, 0) * L(1, 2), c22 = L(0, 0) * L(1, 1) - L(0, 1) * L(0, 1);
+    determinant = L(0, 0) * c00 + L(0, 1) * c01 + L(0, 2) * c02;
+    x << c00 * g[0] + c01 * g[1] + c02 * g[2], c01 * g[0] + c11 * g[1] + c12 * g[2],
+        c02 * g[0] + c12 * g[1] + c22 * g[2];
   }
-  const double determinant = L.row(0).dot(adjugate.col(0));
   const double scale_d = D == 2 ? scale * scale : scale * scale * scale;
   if (!(scale > 0.0) || determinant < singular_share * scale_d) return Vec<D>::Zero();
-  return adjugate * g / determinant;
+  for (int d = 0; d < D; ++d) x[d] /= determinant;
+  return x;
 }
 }  // namespace
 

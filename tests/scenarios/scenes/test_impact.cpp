@@ -43,10 +43,10 @@
 // 2.3e-15; the checksums changed, the step counts did not. The renormalised density gradient
 // solves L x = g by the adjugate instead of an LDLT factorisation, and Morris's term and δ-SPH's
 // multiply by the reciprocal of their denominators instead of dividing (stages/density_gradient.cpp,
-// engine/pair_terms.hpp): rounding only. 2D φ_max moved by +4.1e-11 (1.6889925677406 →
-// 1.6889925677816), its time by +3e-14 ms, the spread's maximum by +1.4e-10, the noise peaks by
-// +6.3e-14 and −4.4e-14; 3D φ_max and its time not at all, the other values by at most 4e-16;
-// the checksums changed, the step counts did not.
+// engine/pair_terms.hpp): rounding only. 2D φ_max moved by +2.6e-12 (1.6889925677406 →
+// 1.6889925677432), its time by +1.5e-14 ms, the spread's maximum by +6.4e-12, the noise peaks by
+// −2.1e-14 and −2.0e-13; 3D φ_max not at all, the other values by at most 5.4e-16; the checksums
+// changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -87,14 +87,14 @@ void check_pins(const nlohmann::json& s, const Pins& pins) {
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  check_pins(run_impact(2, "0.08e-3"), {1.6889925677815576, 3.551485900564624, 1695, "ad616b6609509c89",
-                                        1.9851197819338575, 0.024008918749438203, 0.02111434662122195});
+  check_pins(run_impact(2, "0.08e-3"), {1.6889925677432165, 3.5514859005646087, 1695, "704a50d2af5dfc75",
+                                        1.9851197818035278, 0.024008918749354825, 0.02111434662106286});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3255089455751619, 2.847354392138855, 548, "c9c1b45b6f1dd58f", 1.4193306467204976,
-                 0.042614164331068335, 0.032412707895465735});
+  check_pins(s, {1.3255089455751619, 2.8473543921388553, 548, "5c97187ba652603b", 1.4193306467204976,
+                 0.04261416433106831, 0.032412707895465985});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
