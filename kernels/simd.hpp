@@ -135,10 +135,11 @@ inline std::array<Batch, 8> gather_records(const std::array<double, 8>* records,
 }
 
 // acc + c in the lanes of `mask`, acc elsewhere. With AVX-512 one masked add on registers:
-// through stdx::where the accumulators of a pair loop lived on the stack.
+// through stdx::where the accumulators of a pair loop lived on the stack. The mask register is
+// libstdc++'s own (`__data`, its AVX-512 mask is an __mmask8), so no copy through a bitset.
 inline void masked_add(Batch& acc, const BatchMask& mask, const Batch& c) {
 #if defined(__AVX512F__)
-  const auto bits = static_cast<__mmask8>(mask.__to_bitset().to_ulong());
+  const __mmask8 bits = __data(mask);
   acc = Batch(_mm512_mask_add_pd(static_cast<__m512d>(acc), bits, static_cast<__m512d>(acc), static_cast<__m512d>(c)));
 #else
   stdx::where(mask, acc) += c;
@@ -148,7 +149,7 @@ inline void masked_add(Batch& acc, const BatchMask& mask, const Batch& c) {
 // min(acc, c) in the lanes of `mask`, acc elsewhere; the same on registers with AVX-512.
 inline void masked_min(Batch& acc, const BatchMask& mask, const Batch& c) {
 #if defined(__AVX512F__)
-  const auto bits = static_cast<__mmask8>(mask.__to_bitset().to_ulong());
+  const __mmask8 bits = __data(mask);
   acc = Batch(_mm512_mask_min_pd(static_cast<__m512d>(acc), bits, static_cast<__m512d>(acc), static_cast<__m512d>(c)));
 #else
   stdx::where(mask, acc) = stdx::min(acc, c);
