@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <array>
-#include <cmath>
 #include <tuple>
 #include <utility>
 
