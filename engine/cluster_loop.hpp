@@ -52,16 +52,28 @@ template <int D, class Visit, class PartnerDone>
     for (int d = 0; d < D; ++d) xj[d].copy_from(other[static_cast<std::size_t>(d)].data(), stdx::element_aligned);
     const Batch mass_j(other[D].data(), stdx::element_aligned);
     const BatchMask real = lane < static_cast<double>(list.count[cj]);
-    for (std::size_t a = 0; a < members; ++a) {
+    const auto frame = [&](std::size_t a) {
       ClusterPairs<D> p;
       for (int d = 0; d < D; ++d) p.xij[d] = own[static_cast<std::size_t>(d)][a] - xj[d];
       p.r2 = p.xij.squaredNorm();
       p.inside = real && p.r2 < support2;
       if (cj == ci) p.inside = p.inside && lane > static_cast<double>(a);
-      if (stdx::none_of(p.inside)) continue;
       set_distance(p, floor2);
       p.mass_j = mass_j, p.mass_i = own[D][a];
-      visit(a, cj, std::as_const(p));
+      return p;
+    };
+    // Two members at a time: two independent chains (r², the square root, the division, the
+    // kernel) side by side in the instruction stream, which one frame's latency leaves idle
+    // (the cohesion −7%; four at a time spill and take twice as long).
+    std::size_t a = 0;
+    for (; a + 1 < members; a += 2) {
+      const ClusterPairs<D> p0 = frame(a), p1 = frame(a + 1);
+      if (stdx::any_of(p0.inside)) visit(a, cj, p0);
+      if (stdx::any_of(p1.inside)) visit(a + 1, cj, p1);
+    }
+    if (a < members) {
+      const ClusterPairs<D> p0 = frame(a);
+      if (stdx::any_of(p0.inside)) visit(a, cj, p0);
     }
     partner_done(cj);
   }

@@ -202,11 +202,12 @@ inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
 // The loop, over positions (gathered coordinate by coordinate) or PositionMass or PairState
 // records (one load a lane, j's other fields with them). flatten: the term and the SIMD
 // library's helpers are inlined into the loop, so a batch stays in registers.
-template <int D, class Positions, class Active, class Term, class Finish>
+template <int D, int Together, class Positions, class Active, class Term, class Finish>
 [[gnu::flatten]] inline void pair_batches(IndexRange range, const NeighbourList& list, Segment segment, double support,
                                           Positions x, Active&& active, Term&& term, Finish&& finish) {
   constexpr bool with_state = std::is_same_v<Positions, std::span<const PairState>>;
   constexpr bool records = with_state || std::is_same_v<Positions, std::span<const PositionMass>>;
+  static_assert(Together == 1 || Together == 2, "batches are taken one or two at a time");
   using Contribution = std::invoke_result_t<Term&, const Pairs<D>&>;
   const double support2 = support * support, floor2 = 1e-18 * support2;
   const Batch lane([](auto l) { return static_cast<double>(l); });
@@ -217,7 +218,8 @@ template <int D, class Positions, class Active, class Term, class Finish>
       for (int d = 0; d < D; ++d) xi[d] = Batch(x[i][static_cast<std::size_t>(d)]);
       const auto neighbours = list.of(i, segment);
       const std::size_t first = static_cast<std::size_t>(neighbours.data() - list.index.data());
-      for (std::size_t k = 0; k < neighbours.size(); k += batch_lanes) {
+      // The batch of entries k … k + 7: j, x_ij, r², the support test, |x_ij| and 1/|x_ij|.
+      const auto frame = [&](std::size_t k) {
         Pairs<D> p;  // one batch's lifetime, so that it can live in registers
         p.i = i;
         const std::size_t count = std::min<std::size_t>(batch_lanes, neighbours.size() - k);
@@ -239,29 +241,42 @@ template <int D, class Positions, class Active, class Term, class Finish>
         }
         p.r2 = p.xij.squaredNorm();
         p.inside = lane < static_cast<double>(count) && p.r2 < support2;
-        if (stdx::none_of(p.inside)) continue;
         set_distance(p, floor2);
-        accumulate(acc, p.inside, term(std::as_const(p)));
+        return p;
+      };
+      // Two batches at a time where `Together` is 2, as in cluster_loop.hpp: two independent
+      // chains side by side (the 2D impact's density gradient and fluid forces −10%); the sum
+      // still takes them in entry order, so the bits are those of one at a time.
+      std::size_t k = 0;
+      if constexpr (Together == 2)
+        for (; k + batch_lanes < neighbours.size(); k += 2 * batch_lanes) {
+          const Pairs<D> p0 = frame(k), p1 = frame(k + batch_lanes);
+          if (stdx::any_of(p0.inside)) accumulate(acc, p0.inside, term(p0));
+          if (stdx::any_of(p1.inside)) accumulate(acc, p1.inside, term(p1));
+        }
+      for (; k < neighbours.size(); k += batch_lanes) {
+        const Pairs<D> p0 = frame(k);
+        if (stdx::any_of(p0.inside)) accumulate(acc, p0.inside, term(p0));
       }
     }
     finish(i, reduce_lanes(acc));
   }
 }
 
-template <int D, class Active, class Term, class Finish>
+template <int D, int Together = 2, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const Vec<D>> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
 }
-template <int D, class Active, class Term, class Finish>
+template <int D, int Together = 2, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const PositionMass> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
 }
-template <int D, class Active, class Term, class Finish>
+template <int D, int Together = 2, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const PairState> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
 }
 
 // dW(r)/r, the factor that turns x_ij into ∇_i W_ij. Coincident particles (r = 0, x_ij = 0)

@@ -41,8 +41,13 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
   const auto other_terms = [&]<bool Plain>(std::bool_constant<Plain>, const Pairs<D>& p, const BatchVec<D>& vij,
                                            const Batch& F, const Batch& mass_j, const Batch& density_j) {
     const std::size_t i = p.i;
-    BatchVec<D> a;
-    if constexpr (!Plain) {
+    const auto morris = [&] {
+      return BatchVec<D>(morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij);
+    };
+    if constexpr (Plain) {
+      return morris();  // returned as it is: a zero vector to add it to costs D additions a batch
+    } else {
+      BatchVec<D> a;
       if (stress.epsilon > 0) {
         const Batch f = W.W(p.r) / stress.reference_W, f2 = f * f;
         a += pressure_term(mass_j, stress_scale * tension_over_density2[i] * f2 * f2,
@@ -53,9 +58,9 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                        density(i), density_j, viscosity.eta2, F) * p.xij;
         return a;
       }
+      a += morris();
+      return a;
     }
-    a += morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij;
-    return a;
   };
   const auto sum_form = [&](const Pairs<D>& p, const Batch& F, const Batch& mass_j) {  // eq. 2
     return pressure_term(mass_j, state[p.i][D + 2], p.pressure_over_density2_j, F) * p.xij;

@@ -14,8 +14,9 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                  std::span<const Vec<D>> velocity, std::span<Vec<D>> acceleration,
                  std::span<double> drag_rate, std::span<Vec<D>> drag_normal) {
   // The sums: the pressure (and artificial viscosity) acceleration, the drag rate λ_i (1/s) and
-  // Σ_wall V_j ∇_i W_ij, which points into the wall.
-  gather_pairs<D>(
+  // Σ_wall V_j ∇_i W_ij, which points into the wall. One batch at a time: a wall row is a batch or
+  // two, and two frames live across this term's branches spill (the 2D impact's stage +45%).
+  gather_pairs<D, 1>(
       range, list, Segment::WallNear, W.support(), state,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
