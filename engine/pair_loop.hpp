@@ -9,7 +9,8 @@
 // |x_ij| by the vector square root and 1/|x_ij| by one division (both correctly rounded), and the term
 // evaluated once for the whole batch. Lane l sums the entries l, l+8, l+16, … and the lanes are
 // added in a fixed order at the end, so the sum is the same on every instruction set and thread
-// count.
+// count. Two batches are built before either term runs (`Together`), which lets their chains
+// overlap; they are still summed in entry order.
 //
 // A pair term is a small callable (const Pairs<D>&) -> contribution, written for batches: it
 // reads j's fields through `p.gather`, holds no loop, and returns its contribution to i (a Batch,
