@@ -42,7 +42,7 @@ void fluid_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
                                            const Batch& F, const Batch& mass_j, const Batch& density_j) {
     const std::size_t i = p.i;
     const auto morris = [&] {
-      return BatchVec<D>(morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij);
+      return morris_viscosity_term(mass_j, viscosity.nu, F, p.r2, density(i), density_j, viscosity.eta2) * vij;
     };
     if constexpr (Plain) {
       return morris();  // returned as it is: a zero vector to add it to costs D additions a batch
