@@ -21,6 +21,20 @@ build_target() {
 
 section() { printf '\n## %s\n\n' "$1"; }
 
+# ---- The machine and its state, before and after the benchmarks -----------------------------
+# The same VM has given the same binary a third of its usual speed for minutes, and its CPU
+# model changes between sessions (perf/RESULTS.md, "Another machine, and its states"): every run
+# records the CPU and bench_machine's peak and bandwidth on 1 and 2 threads at its start and its
+# end. Compare timings only between runs whose machine lines agree.
+machine_state() {
+  section "Machine, $1 ($(date -u '+%Y-%m-%d %H:%M UTC'))"
+  build_target bench_machine
+  lscpu | grep -E '^(Model name|CPU family|Model|CPU\(s\)|Hypervisor vendor):' | tr -s ' '
+  for threads in 1 2; do "$build_dir/perf/bench_machine" --threads "$threads"; done
+}
+machine_state "before"
+trap 'machine_state "after"' EXIT
+
 # ---- Neighbour rebuild: sort, index build, queries + CSR fill; cell list vs KD-tree ----------
 section "Neighbour rebuild"
 build_target bench_neighbours
