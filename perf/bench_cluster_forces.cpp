@@ -1,0 +1,224 @@
+// Benchmark and prototype: the fluid-force loop's default terms (eq. 2's pressure sum form,
+// Morris's viscosity, δ-SPH in Antuono's form, the nearest fluid partner) evaluated once per pair
+// on a cluster pair list at the narrow radius (the frames of engine/cluster_loop.hpp, GROMACS's
+// scheme), against the engine's stage fluid_forces on the neighbour list (each pair from both
+// sides), on the same jittered lattice, one thread. It prints how far the two disagree and the
+// median time of each; the cluster side's time includes packing its records.
+//
+// What an engine stage on clusters would add to this: fixed-point sums (engine/fixed_point_sum.hpp)
+// with a bound for each sum, so that the threads' order does not matter (here one thread adds in
+// double), and the non-default forms (the tensile control, the Verlet rate, the artificial
+// viscosity and stress). perf/RESULTS.md, "The fluid forces once per pair on clusters, a prototype".
+//
+//   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2
+#include <oneapi/tbb/global_control.h>
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+#include "engine/cluster_list.hpp"
+#include "engine/cluster_loop.hpp"
+#include "engine/neighbour_list.hpp"
+#include "engine/pair_loop.hpp"
+#include "engine/pair_terms.hpp"
+#include "engine/stages/fluid_forces.hpp"
+#include "kernels/quintic_mod.hpp"
+
+using namespace sph;
+using namespace sph::engine;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <class F>
+double seconds(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A cluster's fields beyond x and m, as 8-lane rows in ClusterList slot order.
+template <int D>
+struct ClusterFields {
+  enum Row { Density, PressureOverDensity2, Volume, Velocity, Gradient = Velocity + D, Rows = Gradient + D };
+  std::array<std::array<double, batch_lanes>, Rows> row;
+  Batch at(std::size_t r) const { return Batch(row[r].data(), stdx::element_aligned); }
+};
+
+// The sums of a cluster's members: acceleration, D_i / (2 δ h c0), nearest partner.
+template <int D>
+struct ClusterSums {
+  BatchVec<D> acceleration;
+  Batch diffusion = Batch(0.0);
+  Batch nearest = Batch(std::numeric_limits<double>::infinity());
+};
+
+template <int D>
+void run(int side, double h_over_dx, int reps) {
+  constexpr double dx = 1e-4, nu = 1e-6;  // m, m²/s
+  const double h = h_over_dx * dx, eta2 = 0.01 * h * h, skin = 0.3 * dx;
+  // A jittered lattice with random ρ, p, v and ⟨∇ρ⟩ (magnitudes of an impact's).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec<D>> x, v, g;
+  const std::size_t n = static_cast<std::size_t>(std::pow(side, D));
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec<D> p;
+    std::size_t rest = k;
+    for (int d = 0; d < D; ++d) p[d] = (static_cast<double>(rest % side) + 0.1 * u(rng)) * dx, rest /= side;
+    x.push_back(p);
+  }
+  std::vector<Kind> kind(n, Kind::Fluid);
+  std::vector<double> m(n), rho(n), pressure(n), pr2(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    m[i] = 1000.0 * std::pow(dx, D) * (1.0 + 0.01 * u(rng)), rho[i] = 1000.0 * (1.0 + 0.01 * u(rng));
+    pressure[i] = 100.0 * u(rng), pr2[i] = pressure[i] / (rho[i] * rho[i]);
+    Vec<D> vi, gi;
+    for (int d = 0; d < D; ++d) vi[d] = 0.1 * u(rng), gi[d] = 1e5 * u(rng);
+    v.push_back(vi), g.push_back(gi);
+  }
+  const kernels::QuinticMod<D> W(h);
+  const double support = W.support(), radius = support + skin;
+
+  // The engine's stage on the neighbour list.
+  CellListSearch<D> cells;
+  cells.build(x, radius, kind);
+  NeighbourList list;
+  build_neighbour_list<D>(cells, x, kind, radius, 0.0, list);
+  std::vector<PairState> state(n);
+  std::vector<PairMotion<D>> motion(n);
+  pack_pair_state<D>({0, n}, x, m, rho, pr2, {}, state);
+  pack_pair_motion<D>({0, n}, v, g, motion);
+  std::vector<Vec<D>> acceleration(n);
+  std::vector<double> nearest(n), diffusion_rate(n);
+  const DiffusionPart<D> diffusion{{0.1, h, 10.0, 1000.0, 9.81, eta2}, true, diffusion_rate};
+  std::vector<double> t_list;
+  for (int r = 0; r < reps; ++r)
+    t_list.push_back(seconds([&] {
+      fluid_forces<D>({0, n}, list, W, {nu, eta2}, {}, {}, kind, state, motion, pressure, {}, diffusion,
+                      acceleration, nearest);
+    }));
+
+  // Once per pair on the cluster list: i's parts summed over its partners, j's over ci's
+  // members, both added to the clusters' sums.
+  ClusterList clusters;
+  build_cluster_list<D>(x, kind, std::pow(8.0, 1.0 / D) * dx, radius, clusters);
+  const std::size_t nc = clusters.clusters();
+  std::vector<ClusterRecord<D>> records(nc);
+  std::vector<ClusterFields<D>> fields(nc);
+  std::vector<ClusterSums<D>> sums(nc);
+  using F = ClusterFields<D>;
+  std::vector<double> t_cluster;
+  for (int r = 0; r < reps; ++r)
+    t_cluster.push_back(seconds([&] {
+      pack_cluster_records<D>({0, nc}, clusters, x, m, records);
+      for (std::size_t c = 0; c < nc; ++c) {
+        for (std::size_t l = 0; l < batch_lanes; ++l) {
+          const std::size_t i = clusters.member[c * batch_lanes + l];
+          auto& row = fields[c].row;
+          row[F::Density][l] = rho[i], row[F::PressureOverDensity2][l] = pr2[i], row[F::Volume][l] = m[i] / rho[i];
+          for (int d = 0; d < D; ++d) row[F::Velocity + d][l] = v[i][d], row[F::Gradient + d][l] = g[i][d];
+        }
+        sums[c] = ClusterSums<D>{};
+      }
+      for (std::size_t ci = 0; ci < nc; ++ci) {
+        std::array<ClusterSums<D>, batch_lanes> to_i{};
+        ClusterSums<D> to_j{};
+        const F& own = fields[ci];
+        cluster_frames<D>(
+            ci, clusters, records, support,
+            [&](std::size_t a, std::uint32_t cj, const ClusterPairs<D>& p) {
+              const F& other = fields[cj];
+              const Batch Fij = gradient_factor(W, p);
+              const double rho_i = own.row[F::Density][a];
+              const Batch rho_j = other.at(F::Density);
+              BatchVec<D> vij, gradient_sum;
+              for (int d = 0; d < D; ++d)
+                vij[d] = own.row[F::Velocity + d][a] - other.at(F::Velocity + d),
+                gradient_sum[d] = own.row[F::Gradient + d][a] + other.at(F::Gradient + d);
+              // Per unit partner mass: eq. 2's pressure and Morris's viscosity; i takes m_j times
+              // it, j takes −m_i times it (x_ji = −x_ij, v_ji = −v_ij).
+              BatchVec<D> per_mass =
+                  pressure_term(Batch(1.0), own.row[F::PressureOverDensity2][a], other.at(F::PressureOverDensity2), Fij) * p.xij;
+              per_mass += morris_viscosity_term(Batch(1.0), nu, Fij, p.r2, rho_i, rho_j, eta2) * vij;
+              // δ-SPH (Antuono): ψ_ji = −ψ_ij, so j takes −V_i times what i takes per V_j.
+              const Batch psi = (rho_j - rho_i) + 0.5 * gradient_sum.dot(p.xij);
+              const Batch per_volume = -(psi * Fij * p.r2 * (1.0 / (p.r2 + eta2)));
+              accumulate(to_i[a].acceleration, p.inside, p.mass_j * per_mass);
+              accumulate(to_j.acceleration, p.inside, Batch(-p.mass_i) * per_mass);
+              accumulate(to_i[a].diffusion, p.inside, other.at(F::Volume) * per_volume);
+              accumulate(to_j.diffusion, p.inside, Batch(-own.row[F::Volume][a]) * per_volume);
+              kernels::masked_min(to_i[a].nearest, p.inside, p.r);
+              kernels::masked_min(to_j.nearest, p.inside, p.r);
+            },
+            [&](std::uint32_t cj) {
+              sums[cj].acceleration += to_j.acceleration, sums[cj].diffusion += to_j.diffusion;
+              sums[cj].nearest = stdx::min(sums[cj].nearest, to_j.nearest);
+              to_j = ClusterSums<D>{};
+            });
+        for (std::size_t a = 0; a < clusters.count[ci]; ++a) {
+          for (int d = 0; d < D; ++d) sums[ci].acceleration[d][a] += lane_sum(to_i[a].acceleration[d]);
+          sums[ci].diffusion[a] += lane_sum(to_i[a].diffusion);
+          sums[ci].nearest[a] = std::min(double(sums[ci].nearest[a]), stdx::hmin(to_i[a].nearest));
+        }
+      }
+    }));
+
+  // Agreement: the largest difference over the largest magnitude (acceleration, diffusion rate),
+  // the largest difference of the nearest partner (m).
+  double largest_a = 0, largest_d = 0, diff_a = 0, diff_d = 0, diff_nearest = 0;
+  std::size_t inside = 0, slots = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    largest_a = std::max(largest_a, acceleration[i].norm()), largest_d = std::max(largest_d, std::abs(diffusion_rate[i]));
+  for (std::size_t c = 0; c < nc; ++c) {
+    for (std::size_t l = 0; l < clusters.count[c]; ++l) {
+      const std::size_t i = clusters.member[c * batch_lanes + l];
+      Vec<D> a;
+      for (int d = 0; d < D; ++d) a[d] = sums[c].acceleration[d][l];
+      diff_a = std::max(diff_a, (a - acceleration[i]).norm());
+      diff_d = std::max(diff_d, std::abs(diffusion.model.scale() * sums[c].diffusion[l] - diffusion_rate[i]));
+      diff_nearest = std::max(diff_nearest, std::abs(sums[c].nearest[l] - nearest[i]));
+    }
+    // The lane slots of every member frame (each pair once) and those holding a pair in the support.
+    for (const auto cj : clusters.partners(c))
+      for (std::size_t a = 0; a < clusters.count[c]; ++a) {
+        slots += batch_lanes;
+        for (std::size_t l = (cj == c ? a + 1 : 0); l < clusters.count[cj]; ++l)
+          inside += (x[clusters.member[c * batch_lanes + a]] - x[clusters.member[cj * batch_lanes + l]]).norm() < support;
+      }
+  }
+  fmt::print("{}D, {} particles, h/dx = {}, 1 thread, medians of {}: neighbour list {:.4f} s ({} entries), "
+             "clusters once per pair {:.4f} s ({:.1f}% of the lane slots in the support): ratio {:.2f}\n",
+             D, n, h_over_dx, reps, median(t_list), list.entries(), median(t_cluster), 100.0 * inside / slots,
+             median(t_list) / median(t_cluster));
+  fmt::print("agreement: acceleration {:.1e}, diffusion rate {:.1e} of the largest; nearest partner {:.1e} m\n",
+             diff_a / largest_a, diff_d / largest_d, diff_nearest);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int dim = 3, side = 46, reps = 7;
+  double h_over_dx = 2.0;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string key = argv[k];
+    if (key == "--dim") dim = std::stoi(argv[k + 1]);
+    else if (key == "--side") side = std::stoi(argv[k + 1]);
+    else if (key == "--h-over-dx") h_over_dx = std::stod(argv[k + 1]);
+    else if (key == "--reps") reps = std::stoi(argv[k + 1]);
+  }
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  if (dim == 2) run<2>(side, h_over_dx, reps);
+  else run<3>(side, h_over_dx, reps);
+  return 0;
+}
