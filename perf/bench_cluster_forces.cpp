@@ -10,7 +10,7 @@
 // double), and the non-default forms (the tensile control, the Verlet rate, the artificial
 // viscosity and stress). perf/RESULTS.md, "The fluid forces once per pair on clusters, a prototype".
 //
-//   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2
+//   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2 [--drop]
 #include <oneapi/tbb/global_control.h>
 #include <spdlog/fmt/fmt.h>
 
@@ -65,20 +65,23 @@ struct ClusterSums {
 };
 
 template <int D>
-void run(int side, double h_over_dx, int reps) {
+void run(int side, double h_over_dx, int reps, bool drop) {
   constexpr double dx = 1e-4, nu = 1e-6;  // m, m²/s
   const double h = h_over_dx * dx, eta2 = 0.01 * h * h, skin = 0.3 * dx;
-  // A jittered lattice with random ρ, p, v and ⟨∇ρ⟩ (magnitudes of an impact's).
+  // A jittered lattice (a cube of side³ points, or with `drop` the ball inscribed in it, whose
+  // surface thins the particles' partners as a drop's does) with random ρ, p, v and ⟨∇ρ⟩
+  // (magnitudes of an impact's).
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Vec<D>> x, v, g;
-  const std::size_t n = static_cast<std::size_t>(std::pow(side, D));
-  for (std::size_t k = 0; k < n; ++k) {
+  const double centre = 0.5 * (side - 1) * dx, ball2 = 0.25 * side * side * dx * dx;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(std::pow(side, D)); ++k) {
     Vec<D> p;
     std::size_t rest = k;
     for (int d = 0; d < D; ++d) p[d] = (static_cast<double>(rest % side) + 0.1 * u(rng)) * dx, rest /= side;
-    x.push_back(p);
+    if (!drop || (p - Vec<D>::Constant(centre)).squaredNorm() < ball2) x.push_back(p);
   }
+  const std::size_t n = x.size();
   std::vector<Kind> kind(n, Kind::Fluid);
   std::vector<double> m(n), rho(n), pressure(n), pr2(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -198,9 +201,10 @@ void run(int side, double h_over_dx, int reps) {
           inside += (x[clusters.member[c * batch_lanes + a]] - x[clusters.member[cj * batch_lanes + l]]).norm() < support;
       }
   }
-  fmt::print("{}D, {} particles, h/dx = {}, 1 thread, medians of {}: neighbour list {:.4f} s ({} entries), "
-             "clusters once per pair {:.4f} s ({:.1f}% of the lane slots in the support): ratio {:.2f}\n",
-             D, n, h_over_dx, reps, median(t_list), list.entries(), median(t_cluster), 100.0 * inside / slots,
+  fmt::print("{}D {}, {} particles, h/dx = {}, 1 thread, medians of {}: neighbour list {:.4g} s ({} entries), "
+             "clusters once per pair {:.4g} s ({:.1f}% of the lane slots in the support): ratio {:.2f}\n",
+             D, drop ? "ball" : "cube", n, h_over_dx, reps, median(t_list), list.entries(), median(t_cluster),
+             100.0 * inside / slots,
              median(t_list) / median(t_cluster));
   fmt::print("agreement: acceleration {:.1e}, diffusion rate {:.1e} of the largest; nearest partner {:.1e} m\n",
              diff_a / largest_a, diff_d / largest_d, diff_nearest);
@@ -210,15 +214,22 @@ void run(int side, double h_over_dx, int reps) {
 int main(int argc, char** argv) {
   int dim = 3, side = 46, reps = 7;
   double h_over_dx = 2.0;
-  for (int k = 1; k + 1 < argc; k += 2) {
+  bool drop = false;
+  for (int k = 1; k < argc; ++k) {
     const std::string key = argv[k];
-    if (key == "--dim") dim = std::stoi(argv[k + 1]);
-    else if (key == "--side") side = std::stoi(argv[k + 1]);
-    else if (key == "--h-over-dx") h_over_dx = std::stod(argv[k + 1]);
-    else if (key == "--reps") reps = std::stoi(argv[k + 1]);
+    if (key == "--drop") {
+      drop = true;
+      continue;
+    }
+    if (k + 1 >= argc) break;
+    const char* value = argv[++k];
+    if (key == "--dim") dim = std::stoi(value);
+    else if (key == "--side") side = std::stoi(value);
+    else if (key == "--h-over-dx") h_over_dx = std::stod(value);
+    else if (key == "--reps") reps = std::stoi(value);
   }
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-  if (dim == 2) run<2>(side, h_over_dx, reps);
-  else run<3>(side, h_over_dx, reps);
+  if (dim == 2) run<2>(side, h_over_dx, reps, drop);
+  else run<3>(side, h_over_dx, reps, drop);
   return 0;
 }

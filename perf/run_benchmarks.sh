@@ -64,3 +64,6 @@ for h_over_dx in 1.3 2; do
   "$build_dir/perf/bench_cluster_forces" --dim 3 --side 46 --h-over-dx "$h_over_dx"
 done
 "$build_dir/perf/bench_cluster_forces" --dim 2 --side 300 --h-over-dx 2
+# The impacts' drops: about their particle counts, with their surface.
+"$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21
+"$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51
