@@ -6,11 +6,11 @@
 // median time of each; the cluster side's time includes packing its records.
 //
 // What an engine stage on clusters would add to this: fixed-point sums (engine/fixed_point_sum.hpp)
-// with a bound for each sum, so that the threads' order does not matter (here one thread adds in
-// double), and the non-default forms (the tensile control, the Verlet rate, the artificial
-// viscosity and stress). perf/RESULTS.md, "The fluid forces once per pair on clusters, a prototype".
+// with a bound for each sum, so that the threads' order does not matter (one thread adds here, in
+// double, or with --fixed-point as the stage would), and the non-default forms (the tensile
+// control, the Verlet rate, the artificial viscosity and stress). perf/RESULTS.md, "The fluid forces once per pair on clusters, a prototype".
 //
-//   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2 [--drop]
+//   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2 [--drop] [--fixed-point]
 #include <oneapi/tbb/global_control.h>
 #include <spdlog/fmt/fmt.h>
 
@@ -26,6 +26,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/cluster_list.hpp"
 #include "engine/cluster_loop.hpp"
+#include "engine/fixed_point_sum.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/pair_terms.hpp"
@@ -65,7 +66,7 @@ struct ClusterSums {
 };
 
 template <int D>
-void run(int side, double h_over_dx, int reps, bool drop) {
+void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
   constexpr double dx = 1e-4, nu = 1e-6;  // m, m²/s
   const double h = h_over_dx * dx, eta2 = 0.01 * h * h, skin = 0.3 * dx;
   // A jittered lattice (a cube of side³ points, or with `drop` the ball inscribed in it, whose
@@ -122,6 +123,27 @@ void run(int side, double h_over_dx, int reps, bool drop) {
   std::vector<ClusterFields<D>> fields(nc);
   std::vector<ClusterSums<D>> sums(nc);
   using F = ClusterFields<D>;
+  // With `fixed_point`, the sums an engine stage needs so that the bits do not depend on the
+  // threads' order: bounds on every term and partial sum from the fields' extremes (|dW| taken
+  // at its largest over a fine sampling of r; F r²/(r² + η²) ≤ |dW|/(2η)).
+  FixedPointSum<D> acceleration_sums;
+  FixedPointSum<1> diffusion_sums;
+  double largest_dW = 0;
+  for (int k = 0; k <= 100000; ++k) largest_dW = std::max(largest_dW, std::abs(W.dW(support * k / 100000.0)));
+  const auto extreme = [](const std::vector<double>& f) { return *std::max_element(f.begin(), f.end()); };
+  double fastest = 0, steepest = 0, lightest_rho = rho[0], densest = rho[0];
+  for (std::size_t i = 0; i < n; ++i)
+    fastest = std::max(fastest, v[i].norm()), steepest = std::max(steepest, g[i].norm()),
+    lightest_rho = std::min(lightest_rho, rho[i]), densest = std::max(densest, rho[i]);
+  std::vector<double> abs_pr2(n);
+  for (std::size_t i = 0; i < n; ++i) abs_pr2[i] = std::abs(pr2[i]);
+  const double pairs_bound = static_cast<double>(std::max<std::size_t>(clusters.most_pairs, 1)),
+               eta = std::sqrt(eta2), dW_bound = 1.01 * largest_dW;
+  const double acceleration_bound =
+      pairs_bound * extreme(m) * dW_bound * (2 * extreme(abs_pr2) + 4 * nu * 2 * fastest / (2 * lightest_rho) / (2 * eta));
+  const double diffusion_bound = pairs_bound * extreme(m) / lightest_rho * dW_bound / (2 * eta) *
+                                 ((densest - lightest_rho) + steepest * support);
+  acceleration_sums.reset(nc * batch_lanes, acceleration_bound), diffusion_sums.reset(nc * batch_lanes, diffusion_bound);
   std::vector<double> t_cluster;
   for (int r = 0; r < reps; ++r)
     t_cluster.push_back(seconds([&] {
@@ -135,6 +157,10 @@ void run(int side, double h_over_dx, int reps, bool drop) {
         }
         sums[c] = ClusterSums<D>{};
       }
+      if (fixed_point)
+        acceleration_sums.reset(nc * batch_lanes, acceleration_bound), diffusion_sums.reset(nc * batch_lanes, diffusion_bound);
+      auto& acceleration_part = acceleration_sums.local();
+      auto& diffusion_part = diffusion_sums.local();
       for (std::size_t ci = 0; ci < nc; ++ci) {
         std::array<ClusterSums<D>, batch_lanes> to_i{};
         ClusterSums<D> to_j{};
@@ -166,16 +192,35 @@ void run(int side, double h_over_dx, int reps, bool drop) {
               kernels::masked_min(to_j.nearest, p.inside, p.r);
             },
             [&](std::uint32_t cj) {
-              sums[cj].acceleration += to_j.acceleration, sums[cj].diffusion += to_j.diffusion;
+              if (fixed_point) {
+                BatchVec<1> diffusion_j;
+                diffusion_j[0] = to_j.diffusion;
+                acceleration_sums.add_lanes(acceleration_part, cj * batch_lanes, to_j.acceleration);
+                diffusion_sums.add_lanes(diffusion_part, cj * batch_lanes, diffusion_j);
+              } else {
+                sums[cj].acceleration += to_j.acceleration, sums[cj].diffusion += to_j.diffusion;
+              }
               sums[cj].nearest = stdx::min(sums[cj].nearest, to_j.nearest);
               to_j = ClusterSums<D>{};
             });
         for (std::size_t a = 0; a < clusters.count[ci]; ++a) {
-          for (int d = 0; d < D; ++d) sums[ci].acceleration[d][a] += lane_sum(to_i[a].acceleration[d]);
-          sums[ci].diffusion[a] += lane_sum(to_i[a].diffusion);
+          if (fixed_point) {
+            acceleration_sums.add(acceleration_part, ci * batch_lanes + a, lane_sum(to_i[a].acceleration));
+            diffusion_sums.add(diffusion_part, ci * batch_lanes + a, Vec<1>(lane_sum(to_i[a].diffusion)));
+          } else {
+            for (int d = 0; d < D; ++d) sums[ci].acceleration[d][a] += lane_sum(to_i[a].acceleration[d]);
+            sums[ci].diffusion[a] += lane_sum(to_i[a].diffusion);
+          }
           sums[ci].nearest[a] = std::min(double(sums[ci].nearest[a]), stdx::hmin(to_i[a].nearest));
         }
       }
+      if (fixed_point)
+        for (std::size_t c = 0; c < nc; ++c)
+          for (std::size_t l = 0; l < clusters.count[c]; ++l) {
+            const Vec<D> a = acceleration_sums.total(c * batch_lanes + l);
+            for (int d = 0; d < D; ++d) sums[c].acceleration[d][l] = a[d];
+            sums[c].diffusion[l] = diffusion_sums.total(c * batch_lanes + l)[0];
+          }
     }));
 
   // Agreement: the largest difference over the largest magnitude (acceleration, diffusion rate),
@@ -202,8 +247,9 @@ void run(int side, double h_over_dx, int reps, bool drop) {
       }
   }
   fmt::print("{}D {}, {} particles, h/dx = {}, 1 thread, medians of {}: neighbour list {:.4g} s ({} entries), "
-             "clusters once per pair {:.4g} s ({:.1f}% of the lane slots in the support): ratio {:.2f}\n",
-             D, drop ? "ball" : "cube", n, h_over_dx, reps, median(t_list), list.entries(), median(t_cluster),
+             "clusters once per pair ({} sums) {:.4g} s ({:.1f}% of the lane slots in the support): ratio {:.2f}\n",
+             D, drop ? "ball" : "cube", n, h_over_dx, reps, median(t_list), list.entries(),
+             fixed_point ? "fixed-point" : "double", median(t_cluster),
              100.0 * inside / slots,
              median(t_list) / median(t_cluster));
   fmt::print("agreement: acceleration {:.1e}, diffusion rate {:.1e} of the largest; nearest partner {:.1e} m\n",
@@ -214,11 +260,11 @@ void run(int side, double h_over_dx, int reps, bool drop) {
 int main(int argc, char** argv) {
   int dim = 3, side = 46, reps = 7;
   double h_over_dx = 2.0;
-  bool drop = false;
+  bool drop = false, fixed_point = false;
   for (int k = 1; k < argc; ++k) {
     const std::string key = argv[k];
-    if (key == "--drop") {
-      drop = true;
+    if (key == "--drop" || key == "--fixed-point") {
+      (key == "--drop" ? drop : fixed_point) = true;
       continue;
     }
     if (k + 1 >= argc) break;
@@ -229,7 +275,7 @@ int main(int argc, char** argv) {
     else if (key == "--reps") reps = std::stoi(value);
   }
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-  if (dim == 2) run<2>(side, h_over_dx, reps, drop);
-  else run<3>(side, h_over_dx, reps, drop);
+  if (dim == 2) run<2>(side, h_over_dx, reps, drop, fixed_point);
+  else run<3>(side, h_over_dx, reps, drop, fixed_point);
   return 0;
 }

@@ -61,9 +61,11 @@ done
 section "Fluid forces: the engine's stage against once per pair on clusters"
 build_target bench_cluster_forces
 for h_over_dx in 1.3 2; do
-  "$build_dir/perf/bench_cluster_forces" --dim 3 --side 46 --h-over-dx "$h_over_dx"
+  for sums in "" --fixed-point; do
+    "$build_dir/perf/bench_cluster_forces" --dim 3 --side 46 --h-over-dx "$h_over_dx" $sums
+  done
 done
 "$build_dir/perf/bench_cluster_forces" --dim 2 --side 300 --h-over-dx 2
 # The impacts' drops: about their particle counts, with their surface.
-"$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21
-"$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51
+"$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21 --fixed-point
+"$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51 --fixed-point
