@@ -8,7 +8,8 @@
 // What an engine stage on clusters would add to this: fixed-point sums (engine/fixed_point_sum.hpp)
 // with a bound for each sum, so that the threads' order does not matter (one thread adds here, in
 // double, or with --fixed-point as the stage would), and the non-default forms (the tensile
-// control, the Verlet rate, the artificial viscosity and stress). perf/RESULTS.md, "The fluid forces once per pair on clusters, a prototype".
+// control, the Verlet rate, the artificial viscosity and stress). Results: perf/RESULTS.md, "The
+// fluid forces once per pair on clusters, a prototype".
 //
 //   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2 [--drop] [--fixed-point]
 #include <oneapi/tbb/global_control.h>
@@ -71,7 +72,7 @@ void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
   const double h = h_over_dx * dx, eta2 = 0.01 * h * h, skin = 0.3 * dx;
   // A jittered lattice (a cube of side³ points, or with `drop` the ball inscribed in it, whose
   // surface thins the particles' partners as a drop's does) with random ρ, p, v and ⟨∇ρ⟩
-  // (magnitudes of an impact's).
+  // (of the order of an impact's).
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Vec<D>> x, v, g;
