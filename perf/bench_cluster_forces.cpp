@@ -3,7 +3,8 @@
 // on a cluster pair list at the narrow radius (the frames of engine/cluster_loop.hpp, GROMACS's
 // scheme), against the engine's stage fluid_forces on the neighbour list (each pair from both
 // sides), on the same jittered lattice, one thread. It prints how far the two disagree and the
-// median time of each; the cluster side's time includes packing its records.
+// median time of each; the cluster side's time includes packing its records. Then the same for
+// the renormalised density gradient (compare_gradient).
 //
 // What an engine stage on clusters would add to this: fixed-point sums (engine/fixed_point_sum.hpp)
 // with a bound for each sum, so that the threads' order does not matter (one thread adds here, in
@@ -14,6 +15,8 @@
 //   build/perf/bench_cluster_forces --dim 3 --side 46 --h-over-dx 2 [--drop] [--fixed-point]
 #include <oneapi/tbb/global_control.h>
 #include <spdlog/fmt/fmt.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -31,6 +34,7 @@
 #include "engine/neighbour_list.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/pair_terms.hpp"
+#include "engine/stages/density_gradient.hpp"
 #include "engine/stages/fluid_forces.hpp"
 #include "kernels/quintic_mod.hpp"
 
@@ -65,6 +69,71 @@ struct ClusterSums {
   Batch diffusion = Batch(0.0);
   Batch nearest = Batch(std::numeric_limits<double>::infinity());
 };
+
+// The renormalised density gradient (stages/density_gradient.hpp) the same two ways: the engine's
+// stage on the neighbour list, and once per pair on the clusters, Σ V_j (ρ_j − ρ_i) F x_ij and the
+// lower triangle of L = −Σ V_j F x_ij x_ijᵀ, of which j takes V_i times what i takes per V_j
+// (x_ji x_jiᵀ = x_ij x_ijᵀ, (ρ_i − ρ_j) x_ji = (ρ_j − ρ_i) x_ij); sums in double, one thread;
+// each particle's L solved by Eigen's LDLT. Prints the agreement and the two times.
+template <int D, class Kernel>
+void compare_gradient(const Kernel& W, int reps, const NeighbourList& list, std::span<const PairState> state,
+                      const ClusterList& clusters, std::span<const ClusterRecord<D>> records,
+                      std::span<const ClusterFields<D>> fields) {
+  using F = ClusterFields<D>;
+  constexpr int G = D + D * (D + 1) / 2;  // the gradient's sum, then L's lower triangle
+  const std::size_t n = state.size(), nc = clusters.clusters();
+  const std::vector<Kind> kind(n, Kind::Fluid);
+  std::vector<Vec<D>> engine_gradient(n), cluster_gradient(n);
+  std::vector<double> t_list, t_cluster;
+  for (int r = 0; r < reps; ++r)
+    t_list.push_back(seconds([&] { density_gradient<D>({0, n}, list, W, kind, state, engine_gradient); }));
+  std::vector<BatchVec<G>> sums(nc);
+  for (int r = 0; r < reps; ++r)
+    t_cluster.push_back(seconds([&] {
+      std::fill(sums.begin(), sums.end(), BatchVec<G>{});
+      for (std::size_t ci = 0; ci < nc; ++ci) {
+        std::array<BatchVec<G>, batch_lanes> to_i{};
+        BatchVec<G> to_j{};
+        const F& own = fields[ci];
+        cluster_frames<D>(
+            ci, clusters, records, W.support(),
+            [&](std::size_t a, std::uint32_t cj, const ClusterPairs<D>& p) {
+              const F& other = fields[cj];
+              const Batch Fij = gradient_factor(W, p), difference = other.at(F::Density) - own.row[F::Density][a];
+              BatchVec<G> per_volume;
+              for (int d = 0; d < D; ++d) per_volume[d] = difference * Fij * p.xij[d];
+              int k = D;
+              for (int column = 0; column < D; ++column)
+                for (int row = column; row < D; ++row) per_volume[k++] = (-Fij * p.xij[column]) * p.xij[row];
+              accumulate(to_i[a], p.inside, other.at(F::Volume) * per_volume);
+              accumulate(to_j, p.inside, Batch(own.row[F::Volume][a]) * per_volume);
+            },
+            [&](std::uint32_t cj) {
+              sums[cj] += to_j;
+              to_j = BatchVec<G>{};
+            });
+        for (std::size_t a = 0; a < clusters.count[ci]; ++a)
+          for (int k = 0; k < G; ++k) sums[ci][k][a] += lane_sum(to_i[a][k]);
+      }
+      for (std::size_t c = 0; c < nc; ++c)
+        for (std::size_t l = 0; l < clusters.count[c]; ++l) {
+          Vec<D> g;
+          Eigen::Matrix<double, D, D> L;
+          for (int d = 0; d < D; ++d) g[d] = sums[c][d][l];
+          int k = D;
+          for (int column = 0; column < D; ++column)
+            for (int row = column; row < D; ++row) L(row, column) = L(column, row) = sums[c][k++][l];
+          cluster_gradient[clusters.member[c * batch_lanes + l]] = L.ldlt().solve(g);
+        }
+    }));
+  double largest = 0, difference = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    largest = std::max(largest, engine_gradient[i].norm()),
+    difference = std::max(difference, (engine_gradient[i] - cluster_gradient[i]).norm());
+  fmt::print("density gradient: neighbour list {:.4g} s, clusters once per pair (double sums) {:.4g} s: ratio {:.2f}; "
+             "agreement {:.1e} of the largest\n",
+             median(t_list), median(t_cluster), median(t_list) / median(t_cluster), difference / largest);
+}
 
 template <int D>
 void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
@@ -255,6 +324,7 @@ void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
              median(t_list) / median(t_cluster));
   fmt::print("agreement: acceleration {:.1e}, diffusion rate {:.1e} of the largest; nearest partner {:.1e} m\n",
              diff_a / largest_a, diff_d / largest_d, diff_nearest);
+  compare_gradient<D>(W, reps, list, state, clusters, records, fields);
 }
 }  // namespace
 
