@@ -4,7 +4,7 @@
 // scheme), against the engine's stage fluid_forces on the neighbour list (each pair from both
 // sides), on the same jittered lattice, one thread. It prints how far the two disagree and the
 // median time of each; the cluster side's time includes packing its records. Then the same for
-// the renormalised density gradient (compare_gradient).
+// the renormalised density gradient (compare_gradient, without --fixed-point).
 //
 // What an engine stage on clusters would add to this: fixed-point sums (engine/fixed_point_sum.hpp)
 // with a bound for each sum, so that the threads' order does not matter (one thread adds here, in
@@ -200,18 +200,16 @@ void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
   FixedPointSum<1> diffusion_sums;
   double largest_dW = 0;
   for (int k = 0; k <= 100000; ++k) largest_dW = std::max(largest_dW, std::abs(W.dW(support * k / 100000.0)));
-  const auto extreme = [](const std::vector<double>& f) { return *std::max_element(f.begin(), f.end()); };
-  double fastest = 0, steepest = 0, lightest_rho = rho[0], densest = rho[0];
+  double heaviest = 0, largest_pr2 = 0, fastest = 0, steepest = 0, lightest_rho = rho[0], densest = rho[0];
   for (std::size_t i = 0; i < n; ++i)
+    heaviest = std::max(heaviest, m[i]), largest_pr2 = std::max(largest_pr2, std::abs(pr2[i])),
     fastest = std::max(fastest, v[i].norm()), steepest = std::max(steepest, g[i].norm()),
     lightest_rho = std::min(lightest_rho, rho[i]), densest = std::max(densest, rho[i]);
-  std::vector<double> abs_pr2(n);
-  for (std::size_t i = 0; i < n; ++i) abs_pr2[i] = std::abs(pr2[i]);
   const double pairs_bound = static_cast<double>(std::max<std::size_t>(clusters.most_pairs, 1)),
                eta = std::sqrt(eta2), dW_bound = 1.01 * largest_dW;
   const double acceleration_bound =
-      pairs_bound * extreme(m) * dW_bound * (2 * extreme(abs_pr2) + 4 * nu * 2 * fastest / (2 * lightest_rho) / (2 * eta));
-  const double diffusion_bound = pairs_bound * extreme(m) / lightest_rho * dW_bound / (2 * eta) *
+      pairs_bound * heaviest * dW_bound * (2 * largest_pr2 + 4 * nu * 2 * fastest / (2 * lightest_rho) / (2 * eta));
+  const double diffusion_bound = pairs_bound * heaviest / lightest_rho * dW_bound / (2 * eta) *
                                  ((densest - lightest_rho) + steepest * support);
   acceleration_sums.reset(nc * batch_lanes, acceleration_bound), diffusion_sums.reset(nc * batch_lanes, diffusion_bound);
   std::vector<double> t_cluster;
@@ -324,7 +322,7 @@ void run(int side, double h_over_dx, int reps, bool drop, bool fixed_point) {
              median(t_list) / median(t_cluster));
   fmt::print("agreement: acceleration {:.1e}, diffusion rate {:.1e} of the largest; nearest partner {:.1e} m\n",
              diff_a / largest_a, diff_d / largest_d, diff_nearest);
-  compare_gradient<D>(W, reps, list, state, clusters, records, fields);
+  if (!fixed_point) compare_gradient<D>(W, reps, list, state, clusters, records, fields);  // its sums are double either way
 }
 }  // namespace
 

@@ -67,5 +67,7 @@ for h_over_dx in 1.3 2; do
 done
 "$build_dir/perf/bench_cluster_forces" --dim 2 --side 300 --h-over-dx 2
 # The impacts' drops: about their particle counts, with their surface.
-"$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21 --fixed-point
-"$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51 --fixed-point
+for sums in "" --fixed-point; do
+  "$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21 $sums
+  "$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51 $sums
+done
