@@ -22,6 +22,7 @@ struct BatchVec {
   BatchVec(const Vec<D>& v) {  // NOLINT: a particle's own vector, broadcast to every lane
     for (int d = 0; d < D; ++d) c[d] = Batch(v[d]);
   }
+  explicit BatchVec(const Batch& b) requires(D == 1) { c[0] = b; }  // a batch of scalars
   Batch& operator[](int d) { return c[d]; }
   const Batch& operator[](int d) const { return c[d]; }
 
@@ -36,6 +37,7 @@ struct BatchVec {
     for (int d = 0; d < D; ++d) c[d] += b.c[d];
     return *this;
   }
+  friend BatchVec operator+(BatchVec a, const BatchVec& b) { return a += b; }
   friend BatchVec operator-(BatchVec a, const BatchVec& b) {
     for (int d = 0; d < D; ++d) a.c[d] -= b.c[d];
     return a;

@@ -15,6 +15,14 @@ namespace {
 // Clusters a block of the partner search handles: each block's partners are found apart and
 // laid out in block order, so the list does not depend on the thread count.
 constexpr std::size_t clusters_per_block = 64;
+
+// width × the most partners a cluster has, counted both ways: the most pairs a particle can be in.
+std::size_t most_pairs(const ClusterList& list, std::vector<std::size_t>& degree) {
+  degree.assign(list.clusters(), 0);
+  for (std::size_t ci = 0; ci < list.clusters(); ++ci)
+    for (const std::uint32_t cj : list.partners(ci)) ++degree[ci], degree[cj] += cj != ci;
+  return ClusterList::width * *std::max_element(degree.begin(), degree.end());
+}
 }  // namespace
 
 template <int D>
@@ -99,11 +107,35 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
   for (std::size_t c = 0; c < clusters; ++c) out.row[c + 1] += out.row[c];
   out.partner.reserve(out.row[clusters]);
   for (std::size_t b = 0; b < blocks; ++b) out.partner.insert(out.partner.end(), found[b].begin(), found[b].end());
-  auto& degree = workspace.degree;
-  degree.assign(clusters, 0);
-  for (std::size_t ci = 0; ci < clusters; ++ci)
-    for (const std::uint32_t cj : out.partners(ci)) ++degree[ci], degree[cj] += cj != ci;
-  out.most_pairs = width * *std::max_element(degree.begin(), degree.end());
+  out.most_pairs = most_pairs(out, workspace.degree);
+}
+
+template <int D>
+void select_cluster_partners(const ClusterList& wide, ClusterListWorkspace<D>& workspace, double radius,
+                             ClusterList& out) {
+  const std::size_t clusters = wide.clusters();
+  out.member = wide.member, out.count = wide.count;
+  out.row.assign(clusters + 1, 0), out.most_pairs = 0;
+  const auto &box_lo = workspace.box_lo, &box_hi = workspace.box_hi;
+  const double radius2 = radius * radius;
+  const auto near = [&](std::size_t ci, std::uint32_t cj) {
+    return box_gap2<D>(box_lo[ci], box_hi[ci], box_lo[cj], box_hi[cj]) < radius2;
+  };
+  const tbb::blocked_range<std::size_t> all(0, clusters, clusters_per_block);
+  tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t ci = r.begin(); ci < r.end(); ++ci)
+      for (const std::uint32_t cj : wide.partners(ci)) out.row[ci + 1] += near(ci, cj);
+  });
+  for (std::size_t c = 0; c < clusters; ++c) out.row[c + 1] += out.row[c];
+  out.partner.resize(out.row[clusters]);
+  tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t ci = r.begin(); ci < r.end(); ++ci) {
+      std::uint64_t k = out.row[ci];
+      for (const std::uint32_t cj : wide.partners(ci))
+        if (near(ci, cj)) out.partner[k++] = cj;
+    }
+  });
+  if (clusters > 0) out.most_pairs = most_pairs(out, workspace.degree);
 }
 
 template <int D>
@@ -121,6 +153,8 @@ template void build_cluster_list<2>(std::span<const Vec<2>>, std::span<const Kin
                                     ClusterListWorkspace<2>&);
 template void build_cluster_list<3>(std::span<const Vec<3>>, std::span<const Kind>, double, double, ClusterList&,
                                     ClusterListWorkspace<3>&);
+template void select_cluster_partners<2>(const ClusterList&, ClusterListWorkspace<2>&, double, ClusterList&);
+template void select_cluster_partners<3>(const ClusterList&, ClusterListWorkspace<3>&, double, ClusterList&);
 template void pack_cluster_records<2>(IndexRange, const ClusterList&, std::span<const Vec<2>>, std::span<const double>,
                                       std::span<ClusterRecord<2>>);
 template void pack_cluster_records<3>(IndexRange, const ClusterList&, std::span<const Vec<3>>, std::span<const double>,

@@ -68,6 +68,13 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
   build_cluster_list(x, kind, edge, radius, out, workspace);
 }
 
+// The same clusters as `wide` (the last build_cluster_list into it, whose boxes `workspace`
+// holds) with only the partners whose boxes come within `radius` (no more than the wide list's
+// radius): the list of the pressure kernel's pairs, beside the cohesion's.
+template <int D>
+void select_cluster_partners(const ClusterList& wide, ClusterListWorkspace<D>& workspace, double radius,
+                             ClusterList& out);
+
 // A cluster's positions and masses as batches (one 64-byte row each): x_0 … x_{D−1}, m, in the
 // slot order of ClusterList; a slot past the count holds its first member's values. Packed once
 // the step's positions are final.

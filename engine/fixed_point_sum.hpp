@@ -9,55 +9,34 @@
 // it in magnitude) stays below 2^62: the resolution is then bound · 2^-62, so a term carries
 // about the rounding error a double sum of the same terms would (terms much smaller than
 // the bound lose relative precision; the sums that matter here are dominated by their largest
-// terms). Each thread adds into its own arrays (one per thread slot of the task arena, allocated
-// once; one array a coordinate, so that 8 consecutive sums take one vector add); `total` sums
-// the threads' arrays.
-#include <oneapi/tbb/task_arena.h>
-
-#include <algorithm>
-#include <array>
+// terms). Each thread adds into its own arrays (per_thread_arrays.hpp; one array a coordinate, so
+// that 8 consecutive sums take one vector add); `total` sums the threads' arrays.
 #include <cmath>
 #include <cstdint>
-#include <span>
 #include <stdexcept>
-#include <vector>
 
-#include "aligned_vector.hpp"
 #include "batch_vec.hpp"
+#include "per_thread_arrays.hpp"
 
 namespace sph::engine {
 
 template <int D>
 class FixedPointSum {
  public:
-  using Part = std::array<AlignedVector<std::int64_t>, D>;  // part[d][i], 8 lanes a cache line
+  using Part = typename PerThreadArrays<std::int64_t, D>::Part;
 
-  // Readies n zero sums for terms and sums no larger than `bound` in magnitude. Every thread's
-  // part is allocated here, on the first call (and when n grows past what it held), never inside
-  // a step's loops.
+  // Readies n zero sums for terms and sums no larger than `bound` in magnitude. A bound below
+  // 2^-900 (all terms zero, say) is raised to it, so that the scale stays finite.
   void reset(std::size_t n, double bound) {
-    if (!(bound > 0.0) || !std::isfinite(bound)) throw std::invalid_argument("FixedPointSum: bound must be finite and > 0");
-    scale_ = std::ldexp(1.0, 62 - std::ilogb(bound) - 1);  // bound · scale < 2^62
+    if (!(bound >= 0.0) || !std::isfinite(bound)) throw std::invalid_argument("FixedPointSum: bound must be finite and >= 0");
+    scale_ = std::ldexp(1.0, 62 - std::ilogb(std::max(bound, 0x1p-900)) - 1);  // bound · scale < 2^62
     inverse_scale_ = 1.0 / scale_;
-    const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
-    if (parts_.size() != threads) parts_.assign(threads, Slot{});
-    for (Slot& slot : parts_)
-      for (auto& sums : slot.sums)
-        if (sums.size() != n) sums.resize(n), slot.used = true;  // within the capacity once warm
-    for (Slot& slot : parts_)
-      if (slot.used) {
-        for (auto& sums : slot.sums) std::fill(sums.begin(), sums.end(), 0);
-        slot.used = false;
-      }
+    parts_.reset(n, 0);
   }
   double resolution() const { return inverse_scale_; }
 
   // This thread's sums (zero after reset).
-  Part& local() {
-    Slot& slot = parts_.at(static_cast<std::size_t>(std::max(0, tbb::this_task_arena::current_thread_index())));
-    slot.used = true;
-    return slot.sums;
-  }
+  Part& local() { return parts_.local(); }
 
   void add(Part& part, std::size_t i, const Vec<D>& v) const {
     for (int d = 0; d < D; ++d) part[static_cast<std::size_t>(d)][i] += std::llround(v[d] * scale_);
@@ -75,21 +54,17 @@ class FixedPointSum {
   // The sum for i, over every thread's part.
   Vec<D> total(std::size_t i) const {
     std::array<std::int64_t, D> sum{};
-    for (const Slot& slot : parts_)
-      if (slot.used)
-        for (int d = 0; d < D; ++d) sum[static_cast<std::size_t>(d)] += slot.sums[static_cast<std::size_t>(d)][i];
+    parts_.for_each_written([&](const Part& part) {
+      for (int d = 0; d < D; ++d) sum[static_cast<std::size_t>(d)] += part[static_cast<std::size_t>(d)][i];
+    });
     Vec<D> out;
     for (int d = 0; d < D; ++d) out[d] = static_cast<double>(sum[static_cast<std::size_t>(d)]) * inverse_scale_;
     return out;
   }
 
  private:
-  struct Slot {
-    Part sums;
-    bool used = true;  // written since the last reset (each slot by its own thread only)
-  };
   double scale_ = 1.0, inverse_scale_ = 1.0;
-  std::vector<Slot> parts_;  // one per thread slot of the task arena
+  PerThreadArrays<std::int64_t, D> parts_;
 };
 
 }  // namespace sph::engine

@@ -60,9 +60,15 @@ Simulation<D>::~Simulation() = default;
 
 template <int D>
 void Simulation<D>::build_clusters() {
-  if (model_.cohesion)
-    build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, model_.wide_support() + model_.skin, clusters_,
+  const double pressure_radius = model_.narrow_support() + model_.skin;
+  if (!model_.cohesion) {
+    build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, pressure_radius, pressure_clusters_,
                           cluster_workspace_);
+    return;
+  }
+  build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, model_.wide_support() + model_.skin, clusters_,
+                        cluster_workspace_);
+  select_cluster_partners<D>(clusters_, cluster_workspace_, pressure_radius, pressure_clusters_);
 }
 
 template <int D>
@@ -79,8 +85,8 @@ void Simulation<D>::save(io::BinaryWriter& out) const {
   particles_.for_each_field([&](const auto& field) { out.put(field); });
   const_cast<Derivatives<D>&>(derivatives_).for_each_array([&](const auto& array) { out.put(array); });
   out.put(list_.rows), out.put(list_.index);
-  out.put(clusters_.member), out.put(clusters_.count), out.put(clusters_.row), out.put(clusters_.partner);
-  out.put(clusters_.most_pairs);
+  for (const ClusterList* c : {&clusters_, &pressure_clusters_})
+    out.put(c->member), out.put(c->count), out.put(c->row), out.put(c->partner), out.put(c->most_pairs);
   rebuild_.save(out);
   out.put(pair_kernel_), out.put(pair_kernel_valid_);
   out.put(model_.wall_viscosity), out.put(time_), out.put(steps_), out.put(last_step_), out.put(limit_counts_);
@@ -95,8 +101,8 @@ void Simulation<D>::load(io::BinaryReader& in) {
   if (particles_.size() != n || derivatives_.acceleration.size() != n)
     throw std::runtime_error("checkpoint holds another number of particles than the scene");
   in.get(list_.rows), in.get(list_.index);
-  in.get(clusters_.member), in.get(clusters_.count), in.get(clusters_.row), in.get(clusters_.partner);
-  in.get(clusters_.most_pairs);
+  for (ClusterList* c : {&clusters_, &pressure_clusters_})
+    in.get(c->member), in.get(c->count), in.get(c->row), in.get(c->partner), in.get(c->most_pairs);
   rebuild_.load(in);
   in.get(pair_kernel_), in.get(pair_kernel_valid_);
   in.get(model_.wall_viscosity), in.get(time_), in.get(steps_), in.get(last_step_), in.get(limit_counts_);
@@ -211,15 +217,14 @@ void Simulation<D>::build_graph() {
         });
       }, {.reads = {"position", "mass"}, .writes = {"position_mass"}});
     }
-    // x and m of each cluster as batches, for the once-per-pair cohesion (engine/cluster_loop.hpp).
-    if (model_.cohesion_on_clusters()) {
-      graph_.add("cluster_records", [=, this] {
-        cluster_records_.resize(clusters_.clusters());
-        for_blocks(clusters_.clusters(), block_clusters, [&](IndexRange r) {
-          pack_cluster_records<D>(r, clusters_, particles_.position, particles_.mass, cluster_records_);
-        });
-      }, {.reads = {"position", "mass", "clusters"}, .writes = {"cluster_records"}});
-    }
+    // x and m of each cluster as batches, for the once-per-pair fluid forces and cohesion
+    // (engine/cluster_loop.hpp; the two lists hold the same clusters).
+    graph_.add("cluster_records", [=, this] {
+      cluster_records_.resize(pressure_clusters_.clusters());
+      for_blocks(pressure_clusters_.clusters(), block_clusters, [&](IndexRange r) {
+        pack_cluster_records<D>(r, pressure_clusters_, particles_.position, particles_.mass, cluster_records_);
+      });
+    }, {.reads = {"position", "mass", "clusters"}, .writes = {"cluster_records"}});
 
     // Kick-drift-kick drifts the density with the positions; Verlet integrates the density rate
     // (below, once the velocities are packed).
@@ -294,12 +299,13 @@ void Simulation<D>::build_graph() {
       return DiffusionPart<D>{{model_.density_diffusion, model_.h, model_.c0, model_.rho0, model_.gravity, model_.eta2()},
                               renormalised, derivatives_.diffusion_rate};
     };
-    // v and ⟨∇ρ⟩ packed, one record a particle, for the fluid-force loop (engine/pair_loop.hpp).
-    pair_motion_.resize(n);
-    graph_.add("pair_motion", [=, this] {
-      const auto gradient = renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient) : std::span<const Vec<D>>();
-      for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, gradient, pair_motion_); });
-    }, {.reads = {"velocity", "density_gradient"}, .writes = {"pair_motion"}});
+    // v packed, one record a particle, for Verlet's continuity over the wall pairs (engine/pair_loop.hpp).
+    if (!kdk) {
+      pair_motion_.resize(n);
+      graph_.add("pair_motion", [=, this] {
+        for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, {}, pair_motion_); });
+      }, {.reads = {"velocity"}, .writes = {"pair_motion"}});
+    }
 
     if (model_.needs_tension_density()) {
       graph_.add("tension_density", [=, this] {
@@ -313,17 +319,50 @@ void Simulation<D>::build_graph() {
     const ViscosityModel viscosity{model_.nu, model_.eta2(), model_.artificial_viscosity, model_.c0, model_.h};
     const ArtificialStress stress{model_.artificial_stress, W.W(model_.dx)};
     const TensileControl control{model_.tait_tension == TaitTension::Difference};
+    const bool stress_on = model_.artificial_stress > 0.0;
+    // Each fluid cluster's fields as rows, for the once-per-pair fluid forces, and their extremes.
+    graph_.add("cluster_fluid_state", [=, this] {
+      const auto none = std::span<const double>();
+      const std::size_t clusters = pressure_clusters_.clusters();
+      cluster_fluid_state_.resize(clusters);
+      fluid_extremes_ = reduce_blocks(clusters, FluidExtremes{}, [&](IndexRange r) {
+        return pack_cluster_fluid_state<D>(
+            r, pressure_clusters_, particles_.mass, particles_.density, derivatives_.pressure_over_density2,
+            density_mean(), control.enabled ? std::span<const double>(particles_.pressure) : none,
+            stress_on ? std::span<const double>(derivatives_.tension_over_density2) : none, particles_.velocity,
+            renormalised ? std::span<const Vec<D>>(derivatives_.density_gradient) : std::span<const Vec<D>>(),
+            cluster_fluid_state_);
+      }, [](const FluidExtremes& a, const FluidExtremes& b) { return join(a, b); });
+    }, {.reads = {"clusters", "mass", "density", "pressure_over_density2", "density_mean", "pressure",
+                  "tension_over_density2", "velocity", "density_gradient"},
+        .writes = {"cluster_fluid_state"}});
     auto fluid_density_rate = [=, this] { return kdk ? std::span<double>() : std::span<double>(derivatives_.density_rate); };
     graph_.add("fluid_forces", [=, this] {
       const DiffusionPart<D> diffusion_part = diffusion();
+      const std::size_t clusters = pressure_clusters_.clusters();
+      reset_fluid_force_sums<D>(pressure_clusters_, W, viscosity, stress, control, diffusion_part, !kdk, fluid_extremes_,
+                                fluid_force_sums_);
+      for_blocks(clusters, block_clusters, [&](IndexRange r) {
+        fluid_forces<D>(r, pressure_clusters_, W, viscosity, stress, control, diffusion_part, !kdk, cluster_records_,
+                        cluster_fluid_state_, fluid_force_sums_);
+      });
+      // Wall particles get zero (and no partner); the fluid's values come from the sums.
       for_blocks(n, [&](IndexRange r) {
-        fluid_forces<D>(r, list_, W, viscosity, stress, control, particles_.kind, pair_state_, pair_motion_,
-                        particles_.pressure, derivatives_.tension_over_density2, diffusion_part,
-                        derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner, fluid_density_rate());
+        for (std::size_t i = r.begin; i < r.end; ++i) {
+          derivatives_.fluid_acceleration[i].setZero();
+          derivatives_.nearest_fluid_partner[i] = std::numeric_limits<double>::infinity();
+          if (!kdk) derivatives_.density_rate[i] = 0.0;
+          if (diffusion_on) derivatives_.diffusion_rate[i] = 0.0;
+        }
+      });
+      for_blocks(clusters, block_clusters, [&](IndexRange r) {
+        collect_fluid_forces<D>(r, pressure_clusters_, list_, W, control, diffusion_part, cluster_fluid_state_,
+                                fluid_force_sums_, derivatives_.fluid_acceleration, derivatives_.nearest_fluid_partner,
+                                fluid_density_rate());
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
       if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
-    }, {.reads = {"list", "kind", "pair_state", "pair_motion", "pressure", "tension_over_density2"},
+    }, {.reads = {"clusters", "list", "cluster_records", "cluster_fluid_state"},
         .writes = Fields{"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"} + (kdk ? Fields{} : Fields{"density_rate"})});
     if (!kdk) {  // Verlet's density rate: the fluid pairs' sum above, the pairs with a wall particle here
       graph_.add("continuity", [=, this] {
@@ -550,8 +589,11 @@ std::map<std::string, std::vector<std::span<const std::byte>>> Simulation<D>::de
           {"adhesion_acceleration", {bytes(d.adhesion_acceleration)}},
           {"acceleration", {bytes(d.acceleration)}},
           {"list", {bytes(list_.rows), bytes(list_.index)}},
-          {"clusters", {bytes(clusters_.member), bytes(clusters_.count), bytes(clusters_.row), bytes(clusters_.partner)}},
+          {"clusters", {bytes(clusters_.member), bytes(clusters_.count), bytes(clusters_.row), bytes(clusters_.partner),
+                        bytes(pressure_clusters_.member), bytes(pressure_clusters_.count), bytes(pressure_clusters_.row),
+                        bytes(pressure_clusters_.partner)}},
           {"cluster_records", {bytes(cluster_records_)}},
+          {"cluster_fluid_state", {bytes(cluster_fluid_state_), one(fluid_extremes_)}},
           {"pair_kernel", {bytes(pair_kernel_), one(pair_kernel_valid_)}},
           {"rebuild_request", {one(force_rebuild_)}},
           {"time", {one(time_)}},

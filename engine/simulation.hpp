@@ -11,6 +11,7 @@
 
 #include "aligned_vector.hpp"
 #include "cluster_list.hpp"
+#include "stages/fluid_forces.hpp"
 #include "fixed_point_sum.hpp"
 #include "io/binary_stream.hpp"
 #include "model.hpp"
@@ -71,6 +72,8 @@ class Simulation {
   // The fluid particles' clusters and their partners within the cohesion's support + skin; empty
   // without cohesion.
   const ClusterList& clusters() const { return clusters_; }
+  // The same clusters with their partners within the pressure kernel's support + skin.
+  const ClusterList& pressure_clusters() const { return pressure_clusters_; }
   const Model& model() const { return model_; }
   // Scenes may change the wall viscosity between steps (spreading → recoil).
   void set_wall_viscosity(double nu_wall) { model_.wall_viscosity = nu_wall; }
@@ -101,17 +104,21 @@ class Simulation {
   NeighbourList list_;
   NeighbourRebuild<D> rebuild_;
   std::vector<double> pair_kernel_;  // W per list entry, kept by the density drift between rebuilds
-  // The fluid particles' cluster list (built with the neighbour list, from the same positions,
-  // in every cohesion scene: the once-per-pair cohesion and the analyzers of the cohesion's pairs
-  // read it), and the cohesion's packed positions and masses and its sums.
+  // The fluid particles' cluster lists, built with the neighbour list from the same positions:
+  // the cohesion's (in every cohesion scene: the once-per-pair cohesion and the analyzers of the
+  // cohesion's pairs read it) and the pressure kernel's (the fluid forces'); the clusters' packed
+  // positions and masses, the fluid forces' packed fields and their extremes; the sums.
   double cluster_edge_ = 0.0;  // m: 8^(1/D) particle spacings
-  ClusterList clusters_;
+  ClusterList clusters_, pressure_clusters_;
   ClusterListWorkspace<D> cluster_workspace_;
   AlignedVector<ClusterRecord<D>> cluster_records_;
+  AlignedVector<ClusterFluidState<D>> cluster_fluid_state_;
+  FluidExtremes fluid_extremes_;
   FixedPointSum<D> cohesion_sums_;
+  FluidForceSums<D> fluid_force_sums_;
   AlignedVector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
   AlignedVector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
-  AlignedVector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for the force loop
+  AlignedVector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for Verlet's wall continuity
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;
   double time_ = 0.0;

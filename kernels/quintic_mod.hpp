@@ -27,6 +27,8 @@ struct QuinticMod {
         alpha(unit_normalisation() / power_of_h<D>(smoothing_length)) {}
 
   double support() const { return support_factor * h; }
+  // |dW/dr| is largest at r = 0 (d²W ≥ 0): 5/4 α_d/h.
+  double max_abs_dW() const { return -dW(0.0); }
 
   // t = (2 − R)_+ makes every expression vanish outside the support without a branch.
   template <class T>

@@ -23,6 +23,9 @@ struct QuinticSpline {
         alpha(unit_normalisation() / power_of_h<D>(smoothing_length)) {}
 
   double support() const { return support_factor * h; }
+  // |dW/dr| is largest where d²W = 0: in R ∈ [0, 1], (3 − R)³ − 6 (2 − R)³ + 15 (1 − R)³ =
+  // 6 − 18R² + 10R³ = 0, R = 0.75929848… (d²W > 0 on (1, 2), where (3 − R)³ > 6 (2 − R)³).
+  double max_abs_dW() const { return -dW(0.7592984807384503 * h); }
 
   template <class T>
   T W(T r) const {

@@ -24,6 +24,8 @@ struct WendlandC2 {
         alpha(unit_normalisation() / power_of_h<D>(smoothing_length)) {}
 
   double support() const { return support_factor * h; }
+  // |dW/dr| is largest where d²W = 0, R = 1/2: 135/128 α_d/h.
+  double max_abs_dW() const { return -dW(0.5 * h); }
 
   // With t = (2 − R)_+: W = α t^4 (2R + 1)/16.
   template <class T>

@@ -57,17 +57,3 @@ for dim in 2 3; do
   done
 done
 
-# ---- The fluid forces on the neighbour list against a prototype once per pair on clusters -----
-section "Fluid forces: the engine's stage against once per pair on clusters"
-build_target bench_cluster_forces
-for h_over_dx in 1.3 2; do
-  for sums in "" --fixed-point; do
-    "$build_dir/perf/bench_cluster_forces" --dim 3 --side 46 --h-over-dx "$h_over_dx" $sums
-  done
-done
-"$build_dir/perf/bench_cluster_forces" --dim 2 --side 300 --h-over-dx 2
-# The impacts' drops: about their particle counts, with their surface.
-for sums in "" --fixed-point; do
-  "$build_dir/perf/bench_cluster_forces" --dim 3 --side 22 --h-over-dx 2 --drop --reps 21 $sums
-  "$build_dir/perf/bench_cluster_forces" --dim 2 --side 60 --h-over-dx 2 --drop --reps 51 $sums
-done

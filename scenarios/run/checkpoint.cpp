@@ -12,7 +12,7 @@ namespace sph::scenarios {
 namespace {
 // Raised whenever the saved state changes meaning: 5 holds the cluster list in every cohesion
 // scene and a neighbour list without the cohesion's segment where no stage reads it.
-constexpr const char* checkpoint_magic = "sphdrop-checkpoint-5";
+constexpr const char* checkpoint_magic = "sphdrop-checkpoint-6";
 
 CheckpointHeader read_header(engine::io::BinaryReader& r) {
   CheckpointHeader h;

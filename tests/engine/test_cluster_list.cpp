@@ -1,7 +1,8 @@
 // The cluster pair list (engine/cluster_list.cpp): every fluid particle in exactly one cluster of
 // at most 8, walls and removed particles in none; every fluid pair within the radius covered by
 // one listed cluster pair ci ≤ cj; clusters of a lattice compact (about 2 × 2 × 2 spacings, the
-// layout's aim); and the same list whatever the thread count.
+// layout's aim); the same list whatever the thread count; and a narrower list selected from a wide
+// one is the list built at the narrow radius.
 #include <doctest/doctest.h>
 #include <oneapi/tbb/global_control.h>
 
@@ -102,4 +103,22 @@ TEST_CASE("cluster list: a lattice's clusters are full and compact, and the list
     for (std::size_t l = 1; l < 8; ++l) lo = lo.cwiseMin(x[one.member[c * 8 + l]]), hi = hi.cwiseMax(x[one.member[c * 8 + l]]);
     CHECK((hi - lo).maxCoeff() < 1.1);
   }
+}
+
+TEST_CASE_TEMPLATE("cluster list: the partners selected within a smaller radius are those a build at it finds", V, Vec<2>,
+                   Vec<3>) {
+  constexpr int D = V::RowsAtCompileTime;
+  const auto [x, kind] = random_block<D>(1500, 11);
+  const double edge = std::pow(8.0 / 1500.0, 1.0 / D);
+  ClusterListWorkspace<D> workspace;
+  ClusterList wide, selected, built;
+  build_cluster_list<D>(x, kind, edge, 0.11, built);
+  build_cluster_list<D>(x, kind, edge, 0.2, wide, workspace);
+  select_cluster_partners<D>(wide, workspace, 0.11, selected);
+  CHECK(5 * selected.partner.size() < 4 * wide.partner.size());  // the radius does select (1.5–1.9× fewer here)
+  CHECK(selected.member == built.member);
+  CHECK(selected.count == built.count);
+  CHECK(selected.row == built.row);
+  CHECK(selected.partner == built.partner);
+  CHECK(selected.most_pairs == built.most_pairs);
 }

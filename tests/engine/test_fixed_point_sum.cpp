@@ -61,8 +61,15 @@ TEST_CASE("fixed-point sum: order and split do not change the bits, error within
       CHECK(std::abs(static_cast<long double>(forward[i][d]) - exact[i][d]) <= per_particle * resolution);
 }
 
-TEST_CASE("fixed-point sum: a bound that is not finite and positive is refused") {
+TEST_CASE("fixed-point sum: a bound that is negative or not finite is refused, a zero one keeps the scale finite") {
   FixedPointSum<2> sums;
-  CHECK_THROWS_AS(sums.reset(3, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(sums.reset(3, -1.0), std::invalid_argument);
   CHECK_THROWS_AS(sums.reset(3, std::numeric_limits<double>::infinity()), std::invalid_argument);
+  CHECK_THROWS_AS(sums.reset(3, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  // A bound of zero (every term zero: a fluid at rest has no viscous term) is raised to 2^-900.
+  sums.reset(3, 0.0);
+  CHECK(sums.resolution() == 0x1p-961);
+  auto& part = sums.local();
+  sums.add(part, 1, Vec<2>(0.0, 0x1p-901));
+  CHECK(sums.total(1) == Vec<2>(0.0, 0x1p-901));
 }

@@ -100,11 +100,12 @@ std::vector<std::string> graph_of(const std::string& scene, const test::Override
 TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs") {
   // Kick-drift-kick drifts the density in `density_update` (no separate continuity rate).
   // (`position_mass` packs x and m for the density drift, `cluster_records` those of each
-  // cluster for the once-per-pair cohesion, `pair_state` x, m, ρ and p/ρ² for the density
-  // gradient and the fluid forces, `pair_motion` v and ⟨∇ρ⟩ for the fluid forces.)
-  const std::vector<std::string> kdk_core{"accelerations", "density_update", "equation_of_state", "fluid_forces",
-                                          "kdk_close", "kdk_open", "neighbours", "pair_motion", "pair_state",
-                                          "position_mass", "time_step"};
+  // cluster for the once-per-pair fluid forces and cohesion, `cluster_fluid_state` the clusters'
+  // other fields for the fluid forces, `pair_state` x, m, ρ and p/ρ² for the density gradient
+  // and the wall forces.)
+  const std::vector<std::string> kdk_core{"accelerations", "cluster_fluid_state", "cluster_records", "density_update",
+                                          "equation_of_state", "fluid_forces", "kdk_close", "kdk_open", "neighbours",
+                                          "pair_state", "position_mass", "time_step"};
   auto with = [](std::vector<std::string> v, std::initializer_list<const char*> extra) {
     for (auto e : extra) v.push_back(e);
     return sorted(v);
@@ -123,48 +124,48 @@ TEST_CASE("graph pruning: each scene's graph holds exactly the stages it needs")
     return sorted(v);
   };
   // A drop in free space: cohesion, no wall, no gravity, no adhesion, no ρ̃.
-  CHECK(graph_of<2>("still-drop", {}) == drop({"cluster_records", "cohesion"}));
+  CHECK(graph_of<2>("still-drop", {}) == drop({"cohesion"}));
   // Without surface tension there is no cohesion stage either; without δ-SPH no diffusion.
   CHECK(graph_of<3>("still-drop", {{"sigma", "0"}}) == drop({}));
-  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}, {"shifting", "0"}}) == with(kdk_core, {"cluster_records", "cohesion"}));
+  CHECK(graph_of<2>("still-drop", {{"delta_sph", "0"}, {"shifting", "0"}}) == with(kdk_core, {"cohesion"}));
   // ρ̃ is summed only when asked for (diagnostics) or needed (general form).
   CHECK(graph_of<2>("still-drop", {{"tension_diagnostics", "true"}}) ==
-        drop({"cluster_records", "cohesion", "tension_density"}));
+        drop({"cohesion", "tension_density"}));
   // On a wall under gravity: wall and gravity stages; adhesion only when switched on.
-  CHECK(graph_of<2>("drop-on-wall", {}) == drop({"cluster_records", "cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {}) == drop({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<3>("drop-on-wall", {{"adhesion", "0.5"}}) ==
-        drop({"adhesion", "cluster_records", "cohesion", "gravity", "wall_forces"}));
+        drop({"adhesion", "cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"gravity", "0"}}) ==
-        drop({"cluster_records", "cohesion", "wall_forces"}));
+        drop({"cohesion", "wall_forces"}));
   // Velocity damping only where asked for (laplace's damping_rate, for a static equilibrium).
   const test::Overrides laplace{{"dx", "0.08e-3"}};
-  CHECK(graph_of<2>("laplace", laplace) == drop({"cluster_records", "cohesion", "damping", "tension_density"}));
+  CHECK(graph_of<2>("laplace", laplace) == drop({"cohesion", "damping", "tension_density"}));
   auto undamped = laplace;
   undamped.emplace_back("damping_rate", "0");
-  CHECK(graph_of<2>("laplace", undamped) == drop({"cluster_records", "cohesion", "tension_density"}));
+  CHECK(graph_of<2>("laplace", undamped) == drop({"cohesion", "tension_density"}));
   // The tension remedies and wall options add their stages only when switched on.
   // δ-SPH's Fourtakas form needs no gradient; nor, without a memory, a running mean.
   CHECK(graph_of<2>("drop-on-wall", {{"delta_sph_form", "fourtakas"}, {"delta_sph_memory", "0"}, {"shifting", "0"}}) ==
-        with(kdk_core, {"apply_density_diffusion", "cluster_records", "cohesion", "gravity", "wall_forces"}));
-  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cluster_records", "cohesion", "gravity", "wall_forces"}));
+        with(kdk_core, {"apply_density_diffusion", "cohesion", "gravity", "wall_forces"}));
+  CHECK(graph_of<2>("drop-on-wall", {{"shifting", "0"}}) == unshifted({"cohesion", "gravity", "wall_forces"}));
   CHECK(graph_of<2>("drop-on-wall", {{"wall_boundary", "extrapolated"}}) ==
-        drop({"cluster_records", "cohesion", "gravity", "wall_forces", "wall_pressure"}));
+        drop({"cohesion", "gravity", "wall_forces", "wall_pressure"}));
   CHECK(graph_of<2>("drop-on-wall", {{"tait_tension", "clip"}, {"artificial_stress", "0.2"},
                                      {"wall_friction", "tangential"}}) ==
-        drop({"cluster_records", "cohesion", "gravity", "wall_forces"}));
+        drop({"cohesion", "gravity", "wall_forces"}));
   // The Verlet graph has one update stage and no density drift stage; its continuity stage reads
-  // the force loop's records (`pair_state`, `pair_motion`).
+  // the packed records `pair_state` and `pair_motion` (v).
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}}) ==
-        sorted({"accelerations", "cluster_records", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
+        sorted({"accelerations", "cluster_fluid_state", "cluster_records", "cohesion", "continuity", "equation_of_state", "fluid_forces", "neighbours",
                 "pair_motion", "pair_state", "time_step", "verlet_update"}));
-  // Verlet without cohesion packs no cluster records.
+  // Verlet without cohesion: the fluid forces' clusters all the same.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}, {"delta_sph", "0"}, {"shifting", "0"}, {"sigma", "0"}}) ==
-        sorted({"accelerations", "continuity", "equation_of_state", "fluid_forces", "neighbours", "pair_motion",
+        sorted({"accelerations", "cluster_fluid_state", "cluster_records", "continuity", "equation_of_state", "fluid_forces", "neighbours", "pair_motion",
                 "pair_state", "time_step", "verlet_update"}));
   // Verlet integrates the diffusion as part of the density rate; the running mean and the shift
   // close its step too.
   CHECK(graph_of<2>("still-drop", {{"integrator", "verlet"}}) ==
-        sorted({"accelerations", "add_density_diffusion", "apply_shift", "cluster_records", "cohesion", "continuity",
+        sorted({"accelerations", "add_density_diffusion", "apply_shift", "cluster_fluid_state", "cluster_records", "cohesion", "continuity",
                 "density_gradient", "density_mean", "equation_of_state", "fluid_forces", "neighbours",
                 "pair_motion", "pair_state", "particle_shift", "time_step", "verlet_update"}));
 }

@@ -192,9 +192,14 @@ TEST_CASE_TEMPLATE("lattice: kernel sum ~ 1, gradient sum ~ 0 in the interior", 
   }
 }
 
-TEST_CASE("cubic B-spline: max_abs_dW is the largest |dW/dr| over the support") {
-  const sph::kernels::CubicSpline<3> W(2e-4);
+// max_abs_dW bounds the fixed-point sums of the once-per-pair stages (engine/fixed_point_sum.hpp):
+// it must be the peak, not a guess. Sampled on 20,000 intervals the sampled peak is within
+// (Δr)² |d³W|/8 ≈ 1e-9 of the true one, so 1e-7 tells the peak from any other point.
+TEST_CASE_TEMPLATE("max_abs_dW is the largest |dW/dr| over the support", K, CubicSpline<2>, CubicSpline<3>, QuinticMod<2>,
+                   QuinticMod<3>, WendlandC2<2>, WendlandC2<3>, QuinticSpline<2>, QuinticSpline<3>) {
+  const K W(2e-4);
   double sampled = 0.0;
   for (int s = 0; s <= 20000; ++s) sampled = std::max(sampled, std::abs(W.dW(W.support() * s / 20000.0)));
   CHECK(W.max_abs_dW() == doctest::Approx(sampled).epsilon(1e-7));
+  CHECK(W.max_abs_dW() >= sampled * (1.0 - 1e-15));
 }

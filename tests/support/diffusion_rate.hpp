@@ -5,7 +5,7 @@
 // `density_mean` makes ρ − ρ̄ the diffused density (Model::diffusion_memory).
 #include <vector>
 
-#include "engine/stages/fluid_forces.hpp"
+#include "support/fluid_forces.hpp"
 #include "support/pair_state.hpp"
 
 namespace sph::test {
@@ -22,8 +22,8 @@ std::vector<double> diffusion_rate(const engine::NeighbourList& list, const Kern
   const std::vector<double> zero(n, 0.0);
   std::vector<engine::Vec<D>> acceleration(n);
   std::vector<double> nearest(n), rate(n);
-  engine::fluid_forces<D>({0, n}, list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero, density_mean),
-                          pair_motion<D>(v, gradient), zero, {}, {delta, !gradient.empty(), rate}, acceleration, nearest);
+  fluid_forces<D>(list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero, density_mean),
+                  pair_motion<D>(v, gradient), zero, {}, {delta, !gradient.empty(), rate}, acceleration, nearest);
   return rate;
 }
 

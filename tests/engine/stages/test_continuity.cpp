@@ -12,6 +12,7 @@
 #include "engine/neighbour_list.hpp"
 #include "engine/stages/continuity.hpp"
 #include "engine/stages/fluid_forces.hpp"
+#include "support/fluid_forces.hpp"
 #include "kernels/quintic_mod.hpp"
 #include "support/pair_state.hpp"
 
@@ -64,7 +65,7 @@ TEST_CASE("Verlet's density rate: the force loop's fluid pairs plus the wall pai
     CAPTURE(control);
     std::vector<double> rate(n, std::numeric_limits<double>::quiet_NaN()), nearest(n);
     std::vector<Vec<2>> acceleration(n);
-    engine::fluid_forces<2>({0, n}, list, W, {1e-6, 0.01 * h * h}, {}, {control}, kind, state, motion,
+    test::fluid_forces<2>(list, W, {1e-6, 0.01 * h * h}, {}, {control}, kind, state, motion,
                             std::vector<double>(n, 0.0), {}, {}, acceleration, nearest, rate);
     engine::add_wall_continuity<2>({0, n}, list, W, kind, state, motion, rate);
     std::size_t wall_rows = 0, fluid_rows_with_wall = 0;

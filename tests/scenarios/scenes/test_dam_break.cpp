@@ -17,10 +17,12 @@ TEST_CASE("dam-break regression: 2D, dx = 5 cm, 0.3 s") {
   // came in the search's order: the sums run in another order; and (by 2.3e-13) when |x_ij| and
   // 1/|x_ij| went from a Newton reciprocal square root to sqrt and a division (pair_loop.hpp);
   // and (by 2.0e-13) when the density rate's fluid pairs were summed in the fluid-force loop and
-  // its wall pairs apart (stages/continuity.hpp): two partial sums added instead of one.
+  // its wall pairs apart (stages/continuity.hpp): two partial sums added instead of one; and (by
+  // −4.4e-14) when the fluid forces went once per pair on clusters, summed in fixed point
+  // (stages/fluid_forces.hpp).
   CHECK(s["steps"].get<int>() == 1951);
-  CHECK(s["checksum"].get<std::string>() == "3ea66651e61103c6");
-  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796186522).epsilon(1e-9));
+  CHECK(s["checksum"].get<std::string>() == "e60a6c398d90c21e");
+  CHECK(s["dam_break"]["max_relative_front_error_up_to_T3"].get<double>() == doctest::Approx(0.16704596796182103).epsilon(1e-9));
 }
 
 TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {
@@ -28,7 +30,8 @@ TEST_CASE("dam-break graph: no cohesion, no tension density, no adhesion") {
   const sph::engine::Simulation<2> sim(sph::engine::Particles<2>{}, setup.model);
   auto names = sim.graph().node_names();
   std::sort(names.begin(), names.end());
-  CHECK(names == std::vector<std::string>{"accelerations", "continuity", "equation_of_state", "fluid_forces", "gravity",
+  CHECK(names == std::vector<std::string>{"accelerations", "cluster_fluid_state", "cluster_records", "continuity",
+                                          "equation_of_state", "fluid_forces", "gravity",
                                           "neighbours", "pair_motion", "pair_state", "time_step", "verlet_update",
                                           "wall_forces"});
 }

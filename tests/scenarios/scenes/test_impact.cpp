@@ -46,7 +46,12 @@
 // engine/pair_terms.hpp): rounding only. 2D φ_max moved by +2.6e-12 (1.6889925677406 →
 // 1.6889925677432), its time by +1.5e-14 ms, the spread's maximum by +6.4e-12, the noise peaks by
 // −2.1e-14 and −2.0e-13; 3D φ_max not at all, the other values by at most 5.4e-16; the checksums
-// changed, the step counts did not.
+// changed, the step counts did not. The fluid forces became once per pair on the pressure
+// kernel's cluster list, summed in fixed point (stages/fluid_forces.hpp): the same terms in
+// another order, each rounded once to the sums' resolution: rounding only. 2D φ_max moved by
+// +5.0e-11 (1.6889925677432 → 1.6889925677931), its time by −4.6e-14 ms, the spread's maximum by
+// +2.3e-10, the noise peaks by +2.7e-13 and +3.3e-13; 3D φ_max by +4e-16, the other values by at
+// most 4.5e-16; the checksums changed, the step counts did not.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -87,14 +92,14 @@ void check_pins(const nlohmann::json& s, const Pins& pins) {
 }  // namespace
 
 TEST_CASE("impact regression: 2D, dx = 0.08 mm, 4 ms") {
-  check_pins(run_impact(2, "0.08e-3"), {1.6889925677432165, 3.5514859005646087, 1695, "704a50d2af5dfc75",
-                                        1.9851197818035278, 0.024008918749354825, 0.02111434662106286});
+  check_pins(run_impact(2, "0.08e-3"), {1.688992567793088, 3.5514859005645625, 1695, "f084f9aef901f086",
+                                        1.9851197820302635, 0.02400891874962153, 0.021114346621446373});
 }
 
 TEST_CASE("impact regression: 3D, dx = 0.2 mm, 4 ms") {
   const auto s = run_impact(3, "0.2e-3");
-  check_pins(s, {1.3255089455751619, 2.8473543921388553, 548, "5c97187ba652603b", 1.4193306467204976,
-                 0.04261416433106831, 0.032412707895465985});
+  check_pins(s, {1.3255089455751623, 2.8473543921388536, 548, "2956746c9efeab0c", 1.4193306467204971,
+                 0.04261416433106859, 0.032412707895466436});
   // The spread counts every fluid particle, those in contact included, from a centre that an
   // axisymmetric impact keeps within a spacing of the contact patch's: it cannot fall below φ_max
   // by more than dx/d0 (0.09 here).
