@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "cell_grid.hpp"
 
@@ -26,9 +27,14 @@ std::size_t most_pairs(const ClusterList& list, std::vector<std::size_t>& degree
 }  // namespace
 
 template <int D>
-void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, double edge, double radius,
-                        ClusterList& out, ClusterListWorkspace<D>& workspace) {
+void build_cluster_lists(std::span<const Vec<D>> x, std::span<const Kind> kind, double edge,
+                         std::span<const double> radii, std::span<ClusterList* const> lists,
+                         ClusterListWorkspace<D>& workspace) {
   constexpr std::size_t width = ClusterList::width;
+  if (radii.empty() || radii.size() > 4 || radii.size() != lists.size() || !std::is_sorted(radii.rbegin(), radii.rend()))
+    throw std::invalid_argument("build_cluster_lists: one list a radius, 1 to 4 of them, the largest first");
+  ClusterList& out = *lists[0];
+  const double radius = radii[0];
   Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::infinity());
   auto& keys = workspace.keys;
   keys.clear();
@@ -64,7 +70,10 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
     half_diagonal = std::max(half_diagonal, 0.5 * (box_hi[c] - box_lo[c]).norm());
     centre_lo = centre_lo.cwiseMin(centre[c]), centre_hi = centre_hi.cwiseMax(centre[c]);
   }
-  out.row.assign(clusters + 1, 0), out.partner.clear(), out.most_pairs = 0;
+  for (ClusterList* list : lists) {  // the others share the clusters
+    if (list != &out) list->member = out.member, list->count = out.count;
+    list->row.assign(clusters + 1, 0), list->partner.clear(), list->most_pairs = 0;
+  }
   if (clusters == 0) return;
   const double cell = radius + 2.0 * half_diagonal;
   const CellGrid<D> grid(centre_lo, centre_lo + (centre_hi - centre_lo).cwiseMax(cell), cell);
@@ -76,14 +85,17 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
   for (std::size_t c = 0; c < clusters; ++c) in_bucket[next[grid.linear(grid.cell_of(centre[c]))]++] = static_cast<std::uint32_t>(c);
 
   const std::size_t blocks = (clusters + clusters_per_block - 1) / clusters_per_block;
-  auto& found = workspace.found;
-  if (found.size() < blocks) found.resize(blocks);
-  const double radius2 = radius * radius;
+  auto& found = workspace.found;  // found[list][block]
+  found.resize(lists.size());
+  for (auto& per_block : found)
+    if (per_block.size() < blocks) per_block.resize(blocks);
+  std::array<double, 4> radius2{};
+  for (std::size_t l = 0; l < radii.size(); ++l) radius2[l] = radii[l] * radii[l];
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    std::vector<std::uint32_t>& partners = found[b];
-    partners.clear();
+    for (auto& per_block : found) per_block[b].clear();
     for (std::size_t ci = b * clusters_per_block; ci < std::min(clusters, (b + 1) * clusters_per_block); ++ci) {
-      const std::size_t first = partners.size();
+      std::array<std::size_t, 4> first{};
+      for (std::size_t l = 0; l < lists.size(); ++l) first[l] = found[l][b].size();
       const auto home = grid.cell_of(centre[ci]);
       for (int offset = 0; offset < (D == 2 ? 9 : 27); ++offset) {
         auto cell_index = home;
@@ -97,45 +109,25 @@ void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, d
         for (std::size_t k = bucket_start[bucket]; k < bucket_start[bucket + 1]; ++k) {
           const std::uint32_t cj = in_bucket[k];
           if (cj < ci) continue;
-          if (box_gap2<D>(box_lo[ci], box_hi[ci], box_lo[cj], box_hi[cj]) < radius2) partners.push_back(cj);
+          const double gap2 = box_gap2<D>(box_lo[ci], box_hi[ci], box_lo[cj], box_hi[cj]);
+          for (std::size_t l = 0; l < lists.size() && gap2 < radius2[l]; ++l) found[l][b].push_back(cj);
         }
       }
-      std::sort(partners.begin() + static_cast<std::ptrdiff_t>(first), partners.end());
-      out.row[ci + 1] = partners.size() - first;
+      for (std::size_t l = 0; l < lists.size(); ++l) {
+        auto& partners = found[l][b];
+        std::sort(partners.begin() + static_cast<std::ptrdiff_t>(first[l]), partners.end());
+        lists[l]->row[ci + 1] = partners.size() - first[l];
+      }
     }
   });
-  for (std::size_t c = 0; c < clusters; ++c) out.row[c + 1] += out.row[c];
-  out.partner.reserve(out.row[clusters]);
-  for (std::size_t b = 0; b < blocks; ++b) out.partner.insert(out.partner.end(), found[b].begin(), found[b].end());
-  out.most_pairs = most_pairs(out, workspace.degree);
-}
-
-template <int D>
-void select_cluster_partners(const ClusterList& wide, ClusterListWorkspace<D>& workspace, double radius,
-                             ClusterList& out) {
-  const std::size_t clusters = wide.clusters();
-  out.member = wide.member, out.count = wide.count;
-  out.row.assign(clusters + 1, 0), out.most_pairs = 0;
-  const auto &box_lo = workspace.box_lo, &box_hi = workspace.box_hi;
-  const double radius2 = radius * radius;
-  const auto near = [&](std::size_t ci, std::uint32_t cj) {
-    return box_gap2<D>(box_lo[ci], box_hi[ci], box_lo[cj], box_hi[cj]) < radius2;
-  };
-  const tbb::blocked_range<std::size_t> all(0, clusters, clusters_per_block);
-  tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t ci = r.begin(); ci < r.end(); ++ci)
-      for (const std::uint32_t cj : wide.partners(ci)) out.row[ci + 1] += near(ci, cj);
-  });
-  for (std::size_t c = 0; c < clusters; ++c) out.row[c + 1] += out.row[c];
-  out.partner.resize(out.row[clusters]);
-  tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t ci = r.begin(); ci < r.end(); ++ci) {
-      std::uint64_t k = out.row[ci];
-      for (const std::uint32_t cj : wide.partners(ci))
-        if (near(ci, cj)) out.partner[k++] = cj;
-    }
-  });
-  if (clusters > 0) out.most_pairs = most_pairs(out, workspace.degree);
+  for (std::size_t l = 0; l < lists.size(); ++l) {
+    ClusterList& list = *lists[l];
+    for (std::size_t c = 0; c < clusters; ++c) list.row[c + 1] += list.row[c];
+    list.partner.clear();
+    list.partner.reserve(list.row[clusters]);
+    for (std::size_t b = 0; b < blocks; ++b) list.partner.insert(list.partner.end(), found[l][b].begin(), found[l][b].end());
+    list.most_pairs = most_pairs(list, workspace.degree);
+  }
 }
 
 template <int D>
@@ -149,12 +141,10 @@ void pack_cluster_records(IndexRange clusters, const ClusterList& list, std::spa
     }
 }
 
-template void build_cluster_list<2>(std::span<const Vec<2>>, std::span<const Kind>, double, double, ClusterList&,
-                                    ClusterListWorkspace<2>&);
-template void build_cluster_list<3>(std::span<const Vec<3>>, std::span<const Kind>, double, double, ClusterList&,
-                                    ClusterListWorkspace<3>&);
-template void select_cluster_partners<2>(const ClusterList&, ClusterListWorkspace<2>&, double, ClusterList&);
-template void select_cluster_partners<3>(const ClusterList&, ClusterListWorkspace<3>&, double, ClusterList&);
+template void build_cluster_lists<2>(std::span<const Vec<2>>, std::span<const Kind>, double, std::span<const double>,
+                                     std::span<ClusterList* const>, ClusterListWorkspace<2>&);
+template void build_cluster_lists<3>(std::span<const Vec<3>>, std::span<const Kind>, double, std::span<const double>,
+                                     std::span<ClusterList* const>, ClusterListWorkspace<3>&);
 template void pack_cluster_records<2>(IndexRange, const ClusterList&, std::span<const Vec<2>>, std::span<const double>,
                                       std::span<ClusterRecord<2>>);
 template void pack_cluster_records<3>(IndexRange, const ClusterList&, std::span<const Vec<3>>, std::span<const double>,

@@ -53,27 +53,30 @@ struct ClusterListWorkspace {
   std::vector<ColumnKey> keys;
   std::vector<Vec<D>> box_lo, box_hi, centre;  // per cluster
   std::vector<std::uint32_t> bucket_start, in_bucket, next;  // clusters binned by centre
-  std::vector<std::vector<std::uint32_t>> found;  // partners, per block of clusters
+  std::vector<std::vector<std::vector<std::uint32_t>>> found;  // partners, per list and block of clusters
   std::vector<std::size_t> degree;
 };
 
-// The clusters of the fluid particles of `x` and their partners within `radius`.
+// The clusters of the fluid particles of `x` and, for each of `radii` (the largest first, at most
+// 4), their partners within it, into the list of the same index: one search, whose box tests
+// serve every radius, and lists that share their clusters (member and count) and so their
+// records (the cohesion's list and the pressure kernel's).
+template <int D>
+void build_cluster_lists(std::span<const Vec<D>> x, std::span<const Kind> kind, double edge,
+                         std::span<const double> radii, std::span<ClusterList* const> lists,
+                         ClusterListWorkspace<D>& workspace);
 template <int D>
 void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, double edge, double radius,
-                        ClusterList& out, ClusterListWorkspace<D>& workspace);
+                        ClusterList& out, ClusterListWorkspace<D>& workspace) {
+  ClusterList* const list = &out;
+  build_cluster_lists<D>(x, kind, edge, std::span(&radius, 1), std::span(&list, 1), workspace);
+}
 template <int D>
 void build_cluster_list(std::span<const Vec<D>> x, std::span<const Kind> kind, double edge, double radius,
                         ClusterList& out) {
   ClusterListWorkspace<D> workspace;
   build_cluster_list(x, kind, edge, radius, out, workspace);
 }
-
-// The same clusters as `wide` (the last build_cluster_list into it, whose boxes `workspace`
-// holds) with only the partners whose boxes come within `radius` (no more than the wide list's
-// radius): the list of the pressure kernel's pairs, beside the cohesion's.
-template <int D>
-void select_cluster_partners(const ClusterList& wide, ClusterListWorkspace<D>& workspace, double radius,
-                             ClusterList& out);
 
 // A cluster's positions and masses as batches (one 64-byte row each): x_0 … x_{D−1}, m, in the
 // slot order of ClusterList; a slot past the count holds its first member's values. Packed once

@@ -66,9 +66,9 @@ void Simulation<D>::build_clusters() {
                           cluster_workspace_);
     return;
   }
-  build_cluster_list<D>(particles_.position, particles_.kind, cluster_edge_, model_.wide_support() + model_.skin, clusters_,
-                        cluster_workspace_);
-  select_cluster_partners<D>(clusters_, cluster_workspace_, pressure_radius, pressure_clusters_);
+  const std::array<double, 2> radii{model_.wide_support() + model_.skin, pressure_radius};
+  const std::array<ClusterList*, 2> lists{&clusters_, &pressure_clusters_};
+  build_cluster_lists<D>(particles_.position, particles_.kind, cluster_edge_, radii, lists, cluster_workspace_);
 }
 
 template <int D>

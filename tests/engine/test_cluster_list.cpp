@@ -1,12 +1,14 @@
 // The cluster pair list (engine/cluster_list.cpp): every fluid particle in exactly one cluster of
 // at most 8, walls and removed particles in none; every fluid pair within the radius covered by
 // one listed cluster pair ci ≤ cj; clusters of a lattice compact (about 2 × 2 × 2 spacings, the
-// layout's aim); the same list whatever the thread count; and a narrower list selected from a wide
-// one is the list built at the narrow radius.
+// layout's aim); the same list whatever the thread count; and the lists of two radii from one
+// search are those of two searches.
 #include <doctest/doctest.h>
 #include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
 #include <cmath>
 #include <random>
 #include <set>
@@ -105,20 +107,26 @@ TEST_CASE("cluster list: a lattice's clusters are full and compact, and the list
   }
 }
 
-TEST_CASE_TEMPLATE("cluster list: the partners selected within a smaller radius are those a build at it finds", V, Vec<2>,
+TEST_CASE_TEMPLATE("cluster lists: the lists of two radii from one search are those built one at a time", V, Vec<2>,
                    Vec<3>) {
   constexpr int D = V::RowsAtCompileTime;
   const auto [x, kind] = random_block<D>(1500, 11);
   const double edge = std::pow(8.0 / 1500.0, 1.0 / D);
   ClusterListWorkspace<D> workspace;
-  ClusterList wide, selected, built;
-  build_cluster_list<D>(x, kind, edge, 0.11, built);
-  build_cluster_list<D>(x, kind, edge, 0.2, wide, workspace);
-  select_cluster_partners<D>(wide, workspace, 0.11, selected);
-  CHECK(5 * selected.partner.size() < 4 * wide.partner.size());  // the radius does select (1.5–1.9× fewer here)
-  CHECK(selected.member == built.member);
-  CHECK(selected.count == built.count);
-  CHECK(selected.row == built.row);
-  CHECK(selected.partner == built.partner);
-  CHECK(selected.most_pairs == built.most_pairs);
+  ClusterList wide, narrow, wide_alone, narrow_alone;
+  const std::array<double, 2> radii{0.2, 0.11};
+  const std::array<ClusterList*, 2> lists{&wide, &narrow};
+  build_cluster_lists<D>(x, kind, edge, radii, lists, workspace);
+  build_cluster_list<D>(x, kind, edge, 0.2, wide_alone);
+  build_cluster_list<D>(x, kind, edge, 0.11, narrow_alone);
+  CHECK(5 * narrow.partner.size() < 4 * wide.partner.size());  // the radius does select (1.5–1.9× fewer here)
+  for (const auto& [list, alone] : {std::pair{&wide, &wide_alone}, std::pair{&narrow, &narrow_alone}}) {
+    CHECK(list->member == alone->member);
+    CHECK(list->count == alone->count);
+    CHECK(list->row == alone->row);
+    CHECK(list->partner == alone->partner);
+    CHECK(list->most_pairs == alone->most_pairs);
+  }
+  const std::array<double, 2> wrong_order{0.11, 0.2};
+  CHECK_THROWS_AS(build_cluster_lists<D>(x, kind, edge, wrong_order, lists, workspace), std::invalid_argument);
 }
