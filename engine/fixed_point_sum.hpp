@@ -39,7 +39,9 @@ class FixedPointSum {
   Part& local() { return parts_.local(); }
 
   void add(Part& part, std::size_t i, const Vec<D>& v) const {
-    for (int d = 0; d < D; ++d) part[static_cast<std::size_t>(d)][i] += std::llround(v[d] * scale_);
+    // std::round's integer, exact in int64 below 2^63: llround's value without its libm call
+    // (3% of the dam break's time).
+    for (int d = 0; d < D; ++d) part[static_cast<std::size_t>(d)][i] += static_cast<std::int64_t>(std::round(v[d] * scale_));
   }
   // part[·][first + l] += v's lane l for the 8 lanes (lanes that hold no term hold zero).
   void add_lanes(Part& part, std::size_t first, const BatchVec<D>& v) const {

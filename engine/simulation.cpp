@@ -349,6 +349,7 @@ void Simulation<D>::build_graph() {
       // Wall particles get zero (and no partner); the fluid's values come from the sums.
       for_blocks(n, [&](IndexRange r) {
         for (std::size_t i = r.begin; i < r.end; ++i) {
+          if (particles_.kind[i] == Kind::Fluid) continue;
           derivatives_.fluid_acceleration[i].setZero();
           derivatives_.nearest_fluid_partner[i] = std::numeric_limits<double>::infinity();
           if (!kdk) derivatives_.density_rate[i] = 0.0;
@@ -362,7 +363,7 @@ void Simulation<D>::build_graph() {
       });
       check_finite("fluid_forces", "acceleration", doubles(derivatives_.fluid_acceleration), D);
       if (diffusion_on) check_finite("fluid_forces", "density diffusion rate", derivatives_.diffusion_rate, 1);
-    }, {.reads = {"clusters", "list", "cluster_records", "cluster_fluid_state"},
+    }, {.reads = {"clusters", "list", "kind", "cluster_records", "cluster_fluid_state"},
         .writes = Fields{"fluid_acceleration", "nearest_fluid_partner", "diffusion_rate"} + (kdk ? Fields{} : Fields{"density_rate"})});
     if (!kdk) {  // Verlet's density rate: the fluid pairs' sum above, the pairs with a wall particle here
       graph_.add("continuity", [=, this] {
