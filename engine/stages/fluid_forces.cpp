@@ -81,7 +81,7 @@ void reset_fluid_force_sums(const ClusterList& list, const Kernel& W, const Visc
   if (!diffusion.rate.empty()) {
     if (!(diffusion.model.eta2 > 0.0)) throw std::invalid_argument("fluid_forces: the diffusion's eta^2 must be > 0");
     const double smooth_part = diffusion.renormalised ? e.gradient : diffusion.model.hydrostatic();
-    const double psi = (e.diffused_hi - e.diffused_lo) + smooth_part * W.support();
+    const double psi = std::max(0.0, e.diffused_hi - e.diffused_lo) + smooth_part * W.support();  // 0: no fluid
     sums.diffusion.reset(slots, per_volume * psi * G / (2.0 * std::sqrt(diffusion.model.eta2)));
   }
   sums.nearest.reset(slots);

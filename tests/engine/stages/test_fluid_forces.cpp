@@ -192,3 +192,14 @@ TEST_CASE_TEMPLATE("fluid forces once per pair: the same bits whatever the split
   CHECK(one.rate == split.rate);
   CHECK(one.diffusion == split.diffusion);
 }
+
+TEST_CASE("fluid forces once per pair: no fluid particle left (all removed or wall) is no error") {
+  Scene<2> scene;
+  for (auto& k : scene.kind) k = k == Kind::Fluid ? Kind::Removed : k;
+  const auto out = scene.stage({0.2, 0.05, true, true, 2}, 1);
+  for (std::size_t i = 0; i < scene.x.size(); ++i) {
+    CHECK(out.acceleration[i] == Vec<2>::Zero());
+    CHECK(out.rate[i] == 0.0);
+    CHECK(out.diffusion[i] == 0.0);
+  }
+}
