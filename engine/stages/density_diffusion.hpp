@@ -15,13 +15,13 @@
 //
 // D_i is summed over the fluid pairs of the momentum equation, in the fluid-force stage's loop
 // (stages/fluid_forces.hpp), as DualSPHysics sums it in its force interaction: the two share the
-// gathered x_j, m_j, ρ_j and the kernel gradient, so the diffusion costs no pass of its own. This
-// header holds its pair term. `apply_density_diffusion` adds factor × D_i to a fluid particle's
+// pair's frame, j's fields and the kernel gradient, so the diffusion costs no pass of its own.
+// This header holds its pair term. `apply_density_diffusion` adds factor × D_i to a fluid particle's
 // target (the density, with factor Δt, after a kick-drift-kick step's last density reader; the
 // density rate, with factor 1, under Verlet).
 #include <span>
-#include <tuple>
 
+#include "engine/batch_vec.hpp"
 #include "engine/pair_loop.hpp"
 
 namespace sph::engine {
@@ -57,34 +57,20 @@ decltype(auto) with_diffusion_form(const DiffusionPart<D>& part, F&& f) {
   return f(std::integral_constant<C, C::Antuono>{});
 }
 
-// One batch's term of D_i / (2 δ h c0), −V_j ψ_ij F r²/(r² + η²), as a one-part tuple to append
-// to the force stage's contributions (an empty one where δ-SPH is off). F = dW/dr / r. ψ_ij is
-// taken of the diffused density (ρ, or ρ − ρ̄ with a memory: p.diffused_density_j and i's);
-// Antuono's form reads the gradients ⟨∇ρ⟩_j and ⟨∇ρ⟩_i. V_j and j's fields come with the batch
-// (PairState records).
+// One batch's term of D_i / (2 δ h c0) per unit partner volume, −ψ_ij F r²/(r² + η²)
+// (F = dW/dr / r), with ψ_ij of the diffused densities (ρ, or ρ − ρ̄ with a memory) and, in
+// Antuono's form, the sum of the two renormalised gradients ⟨∇ρ⟩_i + ⟨∇ρ⟩_j (ignored in
+// Fourtakas's). Odd in the pair (ψ_ji = −ψ_ij): i takes V_j times it, j takes −V_i times it.
 template <DiffusionTerm Form, int D>
-inline auto diffusion_term(const Pairs<D>& p, const DiffusionPart<D>& part, const Batch& F, double diffused_density_i,
-                           const BatchVec<D>& gradient_j, const Vec<D>& gradient_i) {
-  if constexpr (Form == DiffusionTerm::Off) {
-    return std::tuple<>{};
-  } else {
-    Batch psi = p.diffused_density_j - diffused_density_i;
-    if constexpr (Form == DiffusionTerm::Antuono) {  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji, with x_ji = −x_ij
-      BatchVec<D> gradient_sum = gradient_j;
-      gradient_sum += BatchVec<D>(gradient_i);
-      psi += 0.5 * gradient_sum.dot(p.xij);
-    } else {
-      psi -= part.model.hydrostatic() * p.xij[D - 1];
-    }
-    // 1/(r² + η²) as soon as r² is known, off the end of the chain (as in morris_viscosity_term).
-    return std::tuple{-(p.volume_j * psi * F * p.r2 * (1.0 / (p.r2 + part.model.eta2)))};
-  }
-}
-
-// Stores D_i from the sum of diffusion_term, the last part of the stage's sums.
-template <DiffusionTerm Form, int D, class Sums>
-inline void store_diffusion(const DiffusionPart<D>& part, std::size_t i, const Sums& sums) {
-  if constexpr (Form != DiffusionTerm::Off) part.rate[i] = part.model.scale() * std::get<std::tuple_size_v<Sums> - 1>(sums);
+inline Batch diffusion_pair_term(const DensityDiffusion& model, const Batch& diffused_j, double diffused_i,
+                                 const BatchVec<D>& gradient_sum, const BatchVec<D>& xij, const Batch& F,
+                                 const Batch& r2) {
+  static_assert(Form != DiffusionTerm::Off);
+  Batch psi = diffused_j - diffused_i;
+  if constexpr (Form == DiffusionTerm::Antuono) psi += 0.5 * gradient_sum.dot(xij);  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji
+  else psi -= model.hydrostatic() * xij[D - 1];
+  // 1/(r² + η²) as soon as r² is known, off the end of the chain (as in morris_viscosity_term).
+  return -(psi * F * r2 * (1.0 / (r2 + model.eta2)));
 }
 
 void apply_density_diffusion(IndexRange range, double factor, std::span<const Kind> kind,

@@ -185,16 +185,12 @@ template <DiffusionTerm Form, bool Rate, bool Plain, bool Control, int D, class 
             accumulate(side_i.density_rate, p.inside, p.mass_j * t);
             accumulate(to_j.density_rate, p.inside, mass_i * t);
           }
-          if constexpr (Form != DiffusionTerm::Off) {  // −ψ_ij F r²/(r² + η²) per unit partner volume, odd
-            Batch psi = row(S::DiffusedDensity) - own.row[S::DiffusedDensity][a];
-            if constexpr (Form == DiffusionTerm::Antuono) {  // − ½ (⟨∇ρ⟩_i + ⟨∇ρ⟩_j) · x_ji
-              BatchVec<D> gradient_sum;
+          if constexpr (Form != DiffusionTerm::Off) {  // δ-SPH, per unit partner volume, odd
+            BatchVec<D> gradient_sum;  // ⟨∇ρ⟩_i + ⟨∇ρ⟩_j
+            if constexpr (Form == DiffusionTerm::Antuono)
               for (int d = 0; d < D; ++d) gradient_sum[d] = own.row[S::Gradient + d][a] + row(S::Gradient + d);
-              psi += 0.5 * gradient_sum.dot(p.xij);
-            } else {
-              psi -= diffusion.model.hydrostatic() * p.xij[D - 1];
-            }
-            const Batch t = -(psi * F * p.r2 * (1.0 / (p.r2 + diffusion.model.eta2)));
+            const Batch t = diffusion_pair_term<Form, D>(diffusion.model, row(S::DiffusedDensity),
+                                                         own.row[S::DiffusedDensity][a], gradient_sum, p.xij, F, p.r2);
             accumulate(side_i.diffusion, p.inside, row(S::Volume) * t);
             accumulate(to_j.diffusion, p.inside, -own.row[S::Volume][a] * t);
           }

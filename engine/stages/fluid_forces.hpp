@@ -19,6 +19,8 @@
 // (engine/fixed_point_sum.hpp) with a bound on every term from the step's extremes, so the result
 // does not depend on the thread count. Once every range has run, collect_fluid_forces writes the
 // outputs.
+#include <array>
+#include <limits>
 #include <span>
 
 #include "density_diffusion.hpp"
