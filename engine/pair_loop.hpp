@@ -69,23 +69,18 @@ void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::sp
   }
 }
 
-// v and δ-SPH's renormalised density gradient ⟨∇ρ⟩ in one record (v_0 … v_{D−1}, ⟨∇ρ⟩_0 …,
-// zero padding; the gradient zero where δ-SPH does not compute it): j's remaining fields in the
-// momentum equation's loop, beside its PairState, read with one load a lane instead of 2D
-// gathers. 32 bytes in 2D, 64 in 3D.
+// v in one 32-byte record (v_0 … v_{D−1}, zero padding): j's velocity in Verlet's continuity over
+// the wall pairs (stages/continuity.hpp), beside its PairState, read with one load a lane instead
+// of D gathers.
 template <int D>
-using PairMotion = std::array<double, D == 2 ? 4 : 8>;
+using PairMotion = std::array<double, 4>;
 
-// `gradient` empty: the record's gradient stays zero.
 template <int D>
-void pack_pair_motion(IndexRange range, std::span<const Vec<D>> velocity, std::span<const Vec<D>> gradient,
-                      std::span<PairMotion<D>> out) {
+void pack_pair_motion(IndexRange range, std::span<const Vec<D>> velocity, std::span<PairMotion<D>> out) {
+  static_assert(D <= 4);
   for (std::size_t i = range.begin; i < range.end; ++i) {
     PairMotion<D> record{};
-    for (int d = 0; d < D; ++d) {
-      record[static_cast<std::size_t>(d)] = velocity[i][d];
-      if (!gradient.empty()) record[static_cast<std::size_t>(D + d)] = gradient[i][d];
-    }
+    for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = velocity[i][d];
     out[i] = record;
   }
 }

@@ -303,7 +303,7 @@ void Simulation<D>::build_graph() {
     if (!kdk) {
       pair_motion_.resize(n);
       graph_.add("pair_motion", [=, this] {
-        for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, {}, pair_motion_); });
+        for_blocks(n, [&](IndexRange r) { pack_pair_motion<D>(r, particles_.velocity, pair_motion_); });
       }, {.reads = {"velocity"}, .writes = {"pair_motion"}});
     }
 

@@ -6,7 +6,7 @@
 // x_j, v_j, m_j and kernel gradient (stages/fluid_forces.hpp) and leaves it in `density_rate`
 // (zero for wall particles); this stage adds the pairs with a wall particle: a fluid particle's
 // wall partners, a wall particle's fluid partners. x and m come from the PairState records the
-// force loop reads, v from the first D fields of PairMotion.
+// force loop reads, v from PairMotion records.
 #include <span>
 
 #include "engine/neighbour_list.hpp"

@@ -38,7 +38,7 @@ struct DensityDiffusion {
 
 // Where the fluid-force stage writes D_i: nowhere (δ-SPH off) when `rate` is empty; ψ_ij in
 // Fourtakas's form unless `renormalised`, in Antuono's with the renormalised gradients (which the
-// stage reads from its PairMotion records) otherwise.
+// stage reads from its clusters' rows) otherwise.
 template <int D>
 struct DiffusionPart {
   DensityDiffusion model{};

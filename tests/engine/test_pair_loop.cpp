@@ -136,29 +136,28 @@ TEST_CASE("pair loop: a Histogram counts the pairs inside by bin, beside a Small
   CHECK(bins[3] == 2);
 }
 
-TEST_CASE("pair loop: a term reads j's velocity and density gradient from PairMotion records, lane by lane") {
+TEST_CASE("pair loop: a term reads j's velocity from PairMotion records, lane by lane") {
   Setup s(13);
   const std::size_t n = s.x.size();
-  std::vector<Vec<2>> v(n), gradient(n);
-  for (std::size_t k = 0; k < n; ++k) v[k] = Vec<2>(1.0 + k, -2.0 * k), gradient[k] = Vec<2>(0.5 * k, 3.0 - k);
-  std::vector<PairMotion<2>> motion(n), without_gradient(n);
-  pack_pair_motion<2>({0, n}, v, gradient, motion);
-  pack_pair_motion<2>({0, n}, v, {}, without_gradient);
-  CHECK(without_gradient[5] == PairMotion<2>{v[5][0], v[5][1], 0.0, 0.0});
-  // Σ_j (v_j + 10 ⟨∇ρ⟩_j) over the 10 partners inside the support, from the records' batches.
+  std::vector<Vec<2>> v(n);
+  for (std::size_t k = 0; k < n; ++k) v[k] = Vec<2>(1.0 + k, -2.0 * k);
+  std::vector<PairMotion<2>> motion(n);
+  pack_pair_motion<2>({0, n}, v, motion);
+  CHECK(motion[5] == PairMotion<2>{v[5][0], v[5][1], 0.0, 0.0});
+  // Σ_j v_j over the 10 partners inside the support, from the records' batches.
   std::vector<Vec<2>> sum(n);
   gather_pairs<2>(
       IndexRange{0, n}, s.list, Segment::FluidNear, 1.05, std::span<const Vec<2>>(s.x), every_particle,
       [&](const Pairs<2>& p) {
         const auto fields = p.gather(std::span<const PairMotion<2>>(motion));
         BatchVec<2> c;
-        for (int d = 0; d < 2; ++d) c[d] = fields[static_cast<std::size_t>(d)] + 10.0 * fields[static_cast<std::size_t>(2 + d)];
+        for (int d = 0; d < 2; ++d) c[d] = fields[static_cast<std::size_t>(d)];
         return c;
       },
       [&](std::size_t i, const Vec<2>& total) { sum[i] = total; });
   Vec<2> expected = Vec<2>::Zero();
-  for (std::size_t k = 1; k <= 10; ++k) expected += v[k] + 10.0 * gradient[k];
+  for (std::size_t k = 1; k <= 10; ++k) expected += v[k];
   CHECK(sum[0][0] == doctest::Approx(expected[0]).epsilon(1e-14));
   CHECK(sum[0][1] == doctest::Approx(expected[1]).epsilon(1e-14));
-  CHECK(sum[1] == v[0] + 10.0 * gradient[0]);
+  CHECK(sum[1] == v[0]);
 }

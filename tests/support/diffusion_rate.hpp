@@ -23,7 +23,7 @@ std::vector<double> diffusion_rate(const engine::NeighbourList& list, const Kern
   std::vector<engine::Vec<D>> acceleration(n);
   std::vector<double> nearest(n), rate(n);
   fluid_forces<D>(list, W, {0.0, delta.eta2}, {}, {}, kind, pair_state<D>(x, mass, density, zero, density_mean),
-                  pair_motion<D>(v, gradient), zero, {}, {delta, !gradient.empty(), rate}, acceleration, nearest);
+                  pair_motion<D>(v), gradient, zero, {}, {delta, !gradient.empty(), rate}, acceleration, nearest);
   return rate;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The fluid-force stage (engine/stages/fluid_forces.hpp) run as the engine runs it, from the
 // inputs of the tests' small scenes packed as the engine packs them each step (PairState and
-// PairMotion, support/pair_state.hpp): the fluid particles' clusters at the kernel's support,
+// PairMotion, support/pair_state.hpp; ⟨∇ρ⟩ apart, empty for none): the fluid particles' clusters at the kernel's support,
 // their records, the sums reset from the fields' extremes, the pairs in one range, the outputs
 // collected. Non-fluid particles get zero (+∞ for the nearest partner), as in the engine.
 // `ranges` > 1 splits the clusters into that many ranges and runs them last first.
@@ -19,7 +19,8 @@ template <int D, class Kernel>
 void fluid_forces(const engine::NeighbourList& list, const Kernel& W, const engine::ViscosityModel& viscosity,
                   const engine::ArtificialStress& stress, const engine::TensileControl& control,
                   std::span<const engine::Kind> kind, std::span<const engine::PairState> state,
-                  std::span<const engine::PairMotion<D>> motion, std::span<const double> pressure,
+                  std::span<const engine::PairMotion<D>> motion, std::span<const engine::Vec<D>> density_gradient,
+                  std::span<const double> pressure,
                   std::span<const double> tension_over_density2, const engine::DiffusionPart<D>& diffusion,
                   std::span<engine::Vec<D>> acceleration, std::span<double> nearest_fluid_partner,
                   std::span<double> density_rate = {}, std::size_t ranges = 1) {
@@ -28,7 +29,8 @@ void fluid_forces(const engine::NeighbourList& list, const Kernel& W, const engi
   std::vector<Vec<D>> x(n), v(n), gradient(n);
   std::vector<double> mass(n), density(n), p_rho2(n), mean(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) x[i][d] = state[i][d], v[i][d] = motion[i][d], gradient[i][d] = motion[i][D + d];
+    for (int d = 0; d < D; ++d)
+      x[i][d] = state[i][d], v[i][d] = motion[i][d], gradient[i][d] = density_gradient.empty() ? 0.0 : density_gradient[i][d];
     mass[i] = state[i][D], density[i] = state[i][D + 1], p_rho2[i] = state[i][D + 2];
     mean[i] = density[i] - state[i][D + 3];  // ρ̄, so that the packed ρ − ρ̄ is the record's diffused density
   }

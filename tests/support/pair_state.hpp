@@ -18,10 +18,9 @@ std::vector<engine::PairState> pair_state(const std::vector<engine::Vec<D>>& x, 
 }
 
 template <int D>
-std::vector<engine::PairMotion<D>> pair_motion(const std::vector<engine::Vec<D>>& velocity,
-                                               std::span<const engine::Vec<D>> gradient = {}) {
+std::vector<engine::PairMotion<D>> pair_motion(const std::vector<engine::Vec<D>>& velocity) {
   std::vector<engine::PairMotion<D>> motion(velocity.size());
-  engine::pack_pair_motion<D>({0, velocity.size()}, velocity, gradient, motion);
+  engine::pack_pair_motion<D>({0, velocity.size()}, velocity, motion);
   return motion;
 }
 

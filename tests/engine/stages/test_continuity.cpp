@@ -65,8 +65,8 @@ TEST_CASE("Verlet's density rate: the force loop's fluid pairs plus the wall pai
     CAPTURE(control);
     std::vector<double> rate(n, std::numeric_limits<double>::quiet_NaN()), nearest(n);
     std::vector<Vec<2>> acceleration(n);
-    test::fluid_forces<2>(list, W, {1e-6, 0.01 * h * h}, {}, {control}, kind, state, motion,
-                            std::vector<double>(n, 0.0), {}, {}, acceleration, nearest, rate);
+    test::fluid_forces<2>(list, W, {1e-6, 0.01 * h * h}, {}, {control}, kind, state, motion, {},
+                          std::vector<double>(n, 0.0), {}, {}, acceleration, nearest, rate);
     engine::add_wall_continuity<2>({0, n}, list, W, kind, state, motion, rate);
     std::size_t wall_rows = 0, fluid_rows_with_wall = 0;
     for (std::size_t i = 0; i < n; ++i) {

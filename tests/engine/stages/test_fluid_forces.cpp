@@ -93,7 +93,7 @@ struct Scene {
             std::vector<double>(f.diffusion ? n : 0)};
     const engine::DiffusionPart<D> diffusion{diffusion_model(), f.diffusion == 2, out.diffusion};
     test::fluid_forces<D>(list, W, {1e-6, 0.01 * h * h, f.alpha, c0, h}, {f.epsilon, W.W(dx)}, {f.control, 0.95}, kind,
-                          test::pair_state<D>(x, mass, rho, p_rho2, mean), test::pair_motion<D>(v, gradient), p, tension,
+                          test::pair_state<D>(x, mass, rho, p_rho2, mean), test::pair_motion<D>(v), gradient, p, tension,
                           diffusion, out.acceleration, out.nearest, out.rate, ranges);
     return out;
   }

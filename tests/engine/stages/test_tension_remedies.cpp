@@ -62,7 +62,7 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   const double eps = 0.2;
   std::vector<Vec<3>> a(2);
   std::vector<double> nearest(2);
-  test::fluid_forces<3>(list, W, viscosity, {eps, W.W(dx)}, {}, kind, test::pair_state<3>(x, mass, rho, none), test::pair_motion<3>(v), none, tension, {}, a,
+  test::fluid_forces<3>(list, W, viscosity, {eps, W.W(dx)}, {}, kind, test::pair_state<3>(x, mass, rho, none), test::pair_motion<3>(v), {}, none, tension, {}, a,
                           nearest);
   const double r = 0.6 * dx, f = W.W(r) / W.W(dx);
   // The stage also reports each particle's nearest fluid partner: the other one, 0.6 dx away.
@@ -73,7 +73,7 @@ TEST_CASE("artificial stress: two particles in tension repel by m (R_i + R_j) f^
   CHECK(a[0][0] == doctest::Approx(-expected));
   CHECK(a[1][0] == doctest::Approx(expected));
   // Without ε the same tension field does nothing through the pressure kernel's stress term.
-  test::fluid_forces<3>(list, W, viscosity, {0.0, W.W(dx)}, {}, kind, test::pair_state<3>(x, mass, rho, none), test::pair_motion<3>(v), none, tension, {}, a,
+  test::fluid_forces<3>(list, W, viscosity, {0.0, W.W(dx)}, {}, kind, test::pair_state<3>(x, mass, rho, none), test::pair_motion<3>(v), {}, none, tension, {}, a,
                           nearest);
   CHECK(a[0].norm() == 0.0);
 }
@@ -89,7 +89,7 @@ TEST_CASE("tensile instability control: a uniform tension pulls no pair together
     const std::vector<double> p_rho2{p[0] / (rho[0] * rho[0]), p[1] / (rho[1] * rho[1])};
     std::vector<Vec<3>> a(2);
     std::vector<double> nearest(2);
-    test::fluid_forces<3>(list, W, viscosity, {}, control, kind, test::pair_state<3>(x, mass, rho, p_rho2), test::pair_motion<3>(v), p, none, {}, a,
+    test::fluid_forces<3>(list, W, viscosity, {}, control, kind, test::pair_state<3>(x, mass, rho, p_rho2), test::pair_motion<3>(v), {}, p, none, {}, a,
                             nearest);
     CHECK(nearest[0] == doctest::Approx(0.6 * dx).epsilon(1e-14));  // the control's pass reports it too
     return a;
