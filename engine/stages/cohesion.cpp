@@ -1,7 +1,6 @@
 #include "cohesion.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -58,8 +57,8 @@ double cohesion_sum_bound(const ClusterList& list, const kernels::CubicSpline<D>
   double heaviest = 0.0;
   for (std::size_t i = 0; i < kind.size(); ++i)
     if (kind[i] == Kind::Fluid) heaviest = std::max(heaviest, mass[i]);
-  return std::max(2.0 * k * heaviest * W_tension.max_abs_dW() * static_cast<double>(std::max<std::size_t>(list.most_pairs, 1)),
-                  std::numeric_limits<double>::min());
+  // Zero without fluid: FixedPointSum raises a zero bound to one that keeps its scale finite.
+  return 2.0 * k * heaviest * W_tension.max_abs_dW() * static_cast<double>(std::max<std::size_t>(list.most_pairs, 1));
 }
 
 template <int D>
