@@ -1,7 +1,6 @@
 #include "cell_list.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "kernels/simd.hpp"
@@ -28,6 +27,7 @@ void CellListSearch<D>::do_build(std::span<const Vec<D>> points, double max_radi
   fluid_start_.assign(cells + 1, 0);
   others_start_.assign(cells + 1, 0);
   cell_of_.resize(points.size());
+  rank_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     cell_of_[i] = static_cast<std::uint32_t>(grid_->linear(grid_->cell_of(points[i])));
     ++(fluid(i) ? fluid_start_ : others_start_)[cell_of_[i] + 1];
@@ -35,15 +35,16 @@ void CellListSearch<D>::do_build(std::span<const Vec<D>> points, double max_radi
   for (std::size_t c = 0; c < cells; ++c) fluid_start_[c + 1] += fluid_start_[c];
   others_start_[0] = fluid_start_[cells];
   for (std::size_t c = 0; c < cells; ++c) others_start_[c + 1] += others_start_[c];
-  sorted_.resize(points.size());
+  // Padded by a batch: a query's batch reads the indices of all its lanes (cell_list.hpp).
+  sorted_.assign(points.size() + kernels::batch_lanes, 0);
   fill_.resize(2 * cells);  // the next free slot of each cell's fluid run and of its others' run
   for (std::size_t c = 0; c < cells; ++c) fill_[2 * c] = fluid_start_[c], fill_[2 * c + 1] = others_start_[c];
   for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_[fill_[2 * cell_of_[i] + !fluid(i)]++] = static_cast<std::uint32_t>(i);
+    sorted_[rank_[i] = fill_[2 * cell_of_[i] + !fluid(i)]++] = static_cast<std::uint32_t>(i);
   for (int d = 0; d < D; ++d) {
     auto& coordinate = sorted_coordinates_[static_cast<std::size_t>(d)];
     coordinate.resize(points.size());
-    for (std::size_t k = 0; k < sorted_.size(); ++k) coordinate[k] = points[sorted_[k]][d];
+    for (std::size_t k = 0; k < points.size(); ++k) coordinate[k] = points[sorted_[k]][d];
   }
 }
 
@@ -65,10 +66,17 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
   };
   // |x_i − x_k|² summed over the coordinates in order, as Eigen's squaredNorm does.
   const kernels::Batch lane([](auto l) { return static_cast<double>(l); });
+  // Room for every candidate of the strip and a batch more first, then each batch's kept lanes
+  // stored at once (kernels::store_kept), the vector cut back to what was kept at the end: a
+  // push_back a neighbour behind a branch on each kept lane took 40% longer (perf/RESULTS.md).
+  const double self = rank_[i];  // i's own place in sorted_, which a query leaves out
   auto scan = [&](std::uint32_t first, std::uint32_t last) {
+    const std::size_t size = out.size();
+    out.resize(size + (last - first) + kernels::batch_lanes);
+    Neighbour* slot = out.data() + size;
     for (std::uint32_t k = first; k < last; k += kernels::batch_lanes) {
-      const std::uint32_t count = std::min<std::uint32_t>(kernels::batch_lanes, last - k);
-      const kernels::BatchMask present = lane < static_cast<double>(count);
+      const kernels::Batch place = lane + static_cast<double>(k);
+      const kernels::BatchMask present = place < static_cast<double>(last);
       kernels::Batch d2(0.0);
       for (int d = 0; d < D; ++d) {
         kernels::Batch x(0.0);
@@ -77,17 +85,9 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
         const kernels::Batch gap = xi[d] - x;
         d2 = d == 0 ? gap * gap : d2 + gap * gap;
       }
-      const kernels::BatchMask inside = present && d2 < r2;
-      if (kernels::stdx::none_of(inside)) continue;
-      // The kept lanes as bits, visited lowest first: one loop exit to predict a batch instead of
-      // a branch per candidate, which is mispredicted about as often as not.
-      unsigned kept = 0;
-      for (int l = 0; l < kernels::batch_lanes; ++l) kept |= static_cast<unsigned>(inside[l]) << l;
-      for (; kept != 0; kept &= kept - 1) {
-        const int l = std::countr_zero(kept);
-        if (sorted_[k + l] != i) out.push_back({sorted_[k + l], d2[l]});
-      }
+      slot += kernels::store_kept(present && d2 < r2 && place != self, sorted_.data() + k, d2, slot);
     }
+    out.resize(static_cast<std::size_t>(slot - out.data()));
   };
   // The row of cells `c` (c[0] ignored) within reach g_row² across x: the cells along x whose slab
   // is within reach are consecutive, and so are their points of each kind.

@@ -33,7 +33,8 @@ class CellListSearch final : public NeighbourSearch<D> {
   // Fluid points of cell c: sorted_[fluid_start_[c] .. fluid_start_[c + 1]); the others:
   // sorted_[others_start_[c] .. others_start_[c + 1]), all after the last fluid point.
   std::vector<std::uint32_t> fluid_start_, others_start_;
-  std::vector<std::uint32_t> sorted_;
+  std::vector<std::uint32_t> sorted_;  // padded by a batch, so a batch reads all its lanes' indices
+  std::vector<std::uint32_t> rank_;    // i's place in sorted_
   // points_[sorted_[k]] coordinate by coordinate, so a query reads 8 candidates with one load a
   // coordinate and tests them in one batch
   std::array<std::vector<double>, D> sorted_coordinates_;

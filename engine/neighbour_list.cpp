@@ -10,6 +10,17 @@ namespace sph::engine {
 
 namespace {
 constexpr std::size_t block_size = 256;  // particles per build block
+
+// Appends the indices of the neighbours `keep` accepts, through a pointer held in a register:
+// push_back reloads and stores the vector's end once an entry (perf/RESULTS.md).
+template <class Keep>
+void append_if(std::vector<std::uint32_t>& to, std::span<const Neighbour> found, Keep keep) {
+  const std::size_t size = to.size();
+  to.resize(size + found.size());
+  std::uint32_t* slot = to.data() + size;
+  for (const Neighbour& f : found) *slot = f.index, slot += keep(f);
+  to.resize(static_cast<std::size_t>(slot - to.data()));
+}
 }  // namespace
 
 template <int D>
@@ -58,15 +69,16 @@ void build_neighbour_list(const NeighbourSearch<D>& search, std::span<const Vec<
       if (fluid_row && reaches_wall(x[i])) {
         found.clear();
         search.neighbours(i, narrow_radius, found, Among::NotFluid);
-        for (const auto& [j, d2] : found)
-          if (kind[j] == Kind::Wall) blk.index.push_back(j);
+        append_if(blk.index, found, [&](const Neighbour& f) { return kind[f.index] == Kind::Wall; });
       }
       found.clear();
       search.neighbours(i, wide_row ? query_radius : narrow_radius, found, Among::Fluid);
       row.fluid_begin = blk.index.size();
-      for (const auto& [j, d2] : found) {
-        if (d2 < narrow2) blk.index.push_back(j);
-        else wide_only.push_back(j);
+      if (wide_row) {
+        append_if(blk.index, found, [&](const Neighbour& f) { return f.distance2 < narrow2; });
+        append_if(wide_only, found, [&](const Neighbour& f) { return f.distance2 >= narrow2; });
+      } else {
+        append_if(blk.index, found, [](const Neighbour&) { return true; });
       }
       row.wide_begin = blk.index.size();
       blk.index.insert(blk.index.end(), wide_only.begin(), wide_only.end());

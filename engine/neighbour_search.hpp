@@ -7,6 +7,7 @@
 // its fluid partners, and a fluid row its fluid partners out to the wide radius but its wall
 // partners only within the narrow one, so the builder never scans wall points it would discard
 // (in a drop impact the wall holds most of the particles).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -20,9 +21,15 @@
 namespace sph::engine {
 
 struct Neighbour {
+  // Left uninitialised by default: a query sizes its output for every candidate it scans before
+  // it writes the ones it keeps (engine/cell_list.cpp), and zeroing them would cost what it saves.
+  Neighbour() {}  // not "= default", which resize would zero
+  Neighbour(std::uint32_t j, double d2) : index(j), distance2(d2) {}
   std::uint32_t index;
   double distance2;  // |x_i − x_j|², as the search computed it
 };
+// The record kernels::store_kept writes.
+static_assert(sizeof(Neighbour) == 16 && offsetof(Neighbour, index) == 0 && offsetof(Neighbour, distance2) == 8);
 
 enum class Among { All, Fluid, NotFluid };  // which points a query returns, by their kind
 

@@ -156,6 +156,32 @@ inline void masked_min(Batch& acc, const BatchMask& mask, const Batch& c) {
 #endif
 }
 
+// The lanes of `keep`, in lane order, written as records {index[l], value[l]} to out[0 .. count),
+// count returned: a search's kept candidates without a branch on which lanes they are. Record
+// is 16 bytes, a std::uint32_t at offset 0 and a double at offset 8 (engine/neighbour_search.hpp
+// asserts it), constructible from the two. `index` must hold batch_lanes readable entries and
+// `out` room for batch_lanes records: with AVX-512 the lanes are compressed to the front of two
+// registers and all 8 records stored, the ones past the count to be overwritten or dropped.
+template <class Record>
+inline int store_kept(const BatchMask& keep, const std::uint32_t* index, const Batch& value, Record* out) {
+#if defined(__AVX512F__)
+  const __mmask8 bits = __data(keep);
+  const __m512i indices = _mm512_cvtepu32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)));
+  const __m512i kept_index = _mm512_maskz_compress_epi64(bits, indices);
+  const __m512i kept_value = _mm512_castpd_si512(_mm512_maskz_compress_pd(bits, static_cast<__m512d>(value)));
+  // Records 0–3 and 4–7: index and value of each lane side by side.
+  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+  _mm512_storeu_si512(out, _mm512_permutex2var_epi64(kept_index, first, kept_value));
+  _mm512_storeu_si512(out + 4, _mm512_permutex2var_epi64(kept_index, second, kept_value));
+  return __builtin_popcount(bits);
+#else
+  int count = 0;
+  for (int l = 0; l < batch_lanes; ++l)
+    if (keep[l]) out[count++] = Record(index[l], value[l]);
+  return count;
+#endif
+}
+
 // The instruction set the compiler was allowed to use for this build.
 constexpr const char* simd_instruction_set() {
 #if defined(__AVX512F__)

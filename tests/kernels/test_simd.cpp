@@ -1,6 +1,7 @@
 // The SIMD layer (kernels/simd.hpp): a kernel evaluated on a batch equals the scalar kernel lane
 // by lane to the last bit (same operations in the same order; no FMA contraction), the lane sum
-// has its documented order, and the gather reads the strided field it names.
+// has its documented order, the gather reads the strided field it names, and store_kept
+// compresses the kept lanes.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -77,4 +78,29 @@ TEST_CASE("simd: gather_records of 8 doubles transposes records[index[l]] into o
   const auto fields = sph::kernels::gather_records(records.data(), index.data());
   for (std::size_t f = 0; f < 8; ++f)
     for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
+}
+
+TEST_CASE("simd: store_kept writes the kept lanes' index and value in lane order, for every mask") {
+  struct Record {
+    Record() = default;
+    Record(std::uint32_t j, double v) : index(j), value(v) {}
+    std::uint32_t index = 0;
+    double value = 0.0;
+  };
+  const std::array<std::uint32_t, 8> index{40, 41, 7, 1u << 31, 0xFFFFFFFFu, 3, 12, 9};  // the top bits too
+  const Batch value([](auto l) { return -1.5 + 0.25 * static_cast<double>(l); });
+  for (unsigned bits = 0; bits < 256; ++bits) {
+    const Batch bit([&](auto l) { return static_cast<double>((bits >> l) & 1u); });
+    const sph::kernels::BatchMask keep = bit > 0.0;
+    std::array<Record, 8> out{};
+    const int count = sph::kernels::store_kept(keep, index.data(), value, out.data());
+    REQUIRE(count == __builtin_popcount(bits));
+    int n = 0;
+    for (int l = 0; l < 8; ++l)
+      if ((bits >> l) & 1u) {
+        CHECK(out[static_cast<std::size_t>(n)].index == index[static_cast<std::size_t>(l)]);
+        CHECK(out[static_cast<std::size_t>(n)].value == value[l]);
+        ++n;
+      }
+  }
 }
