@@ -141,15 +141,18 @@ struct SearchTiming {
   std::size_t near_entries, all_entries;  // to check the two searches agree
 };
 
-// One search object and one list across the repetitions, as NeighbourRebuild keeps them.
+// One search object, one list and one workspace across the repetitions, as NeighbourRebuild
+// keeps them (without the workspace each repetition paid for first touching its blocks' pages:
+// in 3D at 1e5 particles most of the time).
 template <int D>
 SearchTiming time_search(NeighbourSearch<D>& search, const Particles<D>& p, int reps) {
   std::vector<double> index_samples, query_samples;
   NeighbourList list;
+  NeighbourListWorkspace workspace;
   for (int r = 0; r < reps; ++r) {
     index_samples.push_back(elapsed_ms([&] { search.build(p.position, wide_radius, p.kind); }));
     query_samples.push_back(elapsed_ms([&] {
-      build_neighbour_list<D>(search, p.position, p.kind, narrow_radius, wide_radius, list);
+      build_neighbour_list<D>(search, p.position, p.kind, narrow_radius, wide_radius, list, workspace);
     }));
   }
   std::size_t near = 0;
