@@ -48,23 +48,33 @@ void pack_position_mass(IndexRange range, std::span<const Vec<D>> position, std:
   }
 }
 
-// x, m, ρ, p/ρ², the density δ-SPH diffuses and the volume in one 64-byte record (x_0 … x_{D−1},
-// m, ρ, p/ρ², ρ − ρ̄ or ρ, V = m/ρ, zero padding in 2D): j's fields in the loops of the density
-// gradient and the momentum equation, packed once the step's pressures are known; their batches
-// read them with one load a lane. V_j packed is a division a particle instead of one a pair.
+// x, the volume, the density δ-SPH diffuses, m, ρ and p/ρ² in one 64-byte record (x_0 … x_{D−1},
+// V = m/ρ, ρ − ρ̄ or ρ, m, ρ, p/ρ², zero padding in 2D): j's fields in the loops of the density
+// gradient and the wall forces, packed once the step's pressures are known; their batches read
+// them with one load a lane. V_j packed is a division a particle instead of one a pair. The
+// density gradient's fields come first: in 2D they are the record's first four, which its loop
+// reads alone (half the loads' width and half the transposes: the 2D stage −7%).
 using PairState = std::array<double, 8>;
+
+// The place of each field in a PairState record.
+template <int D>
+struct PairStateField {
+  static constexpr std::size_t volume = D, diffused_density = D + 1, mass = D + 2, density = D + 3,
+                               pressure_over_density2 = D + 4;
+};
 
 // `density_mean` empty: δ-SPH diffuses ρ itself.
 template <int D>
 void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::span<const double> mass,
                      std::span<const double> density, std::span<const double> pressure_over_density2,
                      std::span<const double> density_mean, std::span<PairState> out) {
+  using F = PairStateField<D>;
   for (std::size_t i = range.begin; i < range.end; ++i) {
     PairState record{};
     for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
-    record[D] = mass[i], record[D + 1] = density[i], record[D + 2] = pressure_over_density2[i];
-    record[D + 3] = density_mean.empty() ? density[i] : density[i] - density_mean[i];
-    record[D + 4] = mass[i] / density[i];
+    record[F::volume] = mass[i] / density[i];
+    record[F::diffused_density] = density_mean.empty() ? density[i] : density[i] - density_mean[i];
+    record[F::mass] = mass[i], record[F::density] = density[i], record[F::pressure_over_density2] = pressure_over_density2[i];
     out[i] = record;
   }
 }
@@ -196,13 +206,19 @@ inline auto reduce_lanes(const std::tuple<Parts...>& acc) {
 }
 
 // The loop, over positions (gathered coordinate by coordinate) or PositionMass or PairState
-// records (one load a lane, j's other fields with them). flatten: the term and the SIMD
-// library's helpers are inlined into the loop, so a batch stays in registers.
-template <int D, int Together, class Positions, class Active, class Term, class Finish>
+// records (one load a lane, j's other fields with them; a loop over PairState records that reads
+// only the leading fields x, V and the diffused density, `StateFields` = D + 2, loads only those
+// where they fit in four). flatten: the term and the SIMD library's helpers are inlined into the
+// loop, so a batch stays in registers.
+template <int D, int Together, std::size_t StateFields, class Positions, class Active, class Term, class Finish>
 [[gnu::flatten]] inline void pair_batches(IndexRange range, const NeighbourList& list, Segment segment, double support,
                                           Positions x, Active&& active, Term&& term, Finish&& finish) {
   constexpr bool with_state = std::is_same_v<Positions, std::span<const PairState>>;
   constexpr bool records = with_state || std::is_same_v<Positions, std::span<const PositionMass>>;
+  using F = PairStateField<D>;
+  static_assert(StateFields == F::diffused_density + 1 || StateFields == std::tuple_size_v<PairState>,
+                "a PairState loop reads the leading fields (x, V, the diffused density) or all of them");
+  constexpr bool leading_four = with_state && StateFields <= 4;
   static_assert(Together == 1 || Together == 2, "batches are taken one or two at a time");
   using Contribution = std::invoke_result_t<Term&, const Pairs<D>&>;
   const double support2 = support * support, floor2 = 1e-18 * support2;
@@ -225,13 +241,19 @@ template <int D, int Together, class Positions, class Active, class Term, class 
           std::copy_n(neighbours.data() + k, batch_lanes, p.j.data());
         else
           for (std::size_t l = 0; l < batch_lanes; ++l) p.j[l] = neighbours[k + std::min(l, count - 1)];
-        if constexpr (records) {
+        if constexpr (leading_four) {
+          const auto fields = kernels::gather_first_four(x.data(), p.j.data());
+          for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
+          p.volume_j = fields[F::volume], p.diffused_density_j = fields[F::diffused_density];
+        } else if constexpr (with_state) {
+          const auto fields = kernels::gather_records(x.data(), p.j.data());
+          for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
+          p.volume_j = fields[F::volume], p.diffused_density_j = fields[F::diffused_density], p.mass_j = fields[F::mass],
+          p.density_j = fields[F::density], p.pressure_over_density2_j = fields[F::pressure_over_density2];
+        } else if constexpr (records) {
           const auto fields = kernels::gather_records(x.data(), p.j.data());
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
           p.mass_j = fields[D];
-          if constexpr (with_state)
-            p.density_j = fields[D + 1], p.pressure_over_density2_j = fields[D + 2], p.diffused_density_j = fields[D + 3],
-            p.volume_j = fields[D + 4];
         } else {
           p.xij = xi - p.gather(x);
         }
@@ -262,17 +284,19 @@ template <int D, int Together, class Positions, class Active, class Term, class 
 template <int D, int Together = 2, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const Vec<D>> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together, std::tuple_size_v<PairState>>(range, list, segment, support, x, active, term, finish);
 }
 template <int D, int Together = 2, class Active, class Term, class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const PositionMass> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together, std::tuple_size_v<PairState>>(range, list, segment, support, x, active, term, finish);
 }
-template <int D, int Together = 2, class Active, class Term, class Finish>
+// `StateFields`: how many of the record's leading fields the term reads (PairStateField).
+template <int D, int Together = 2, std::size_t StateFields = std::tuple_size_v<PairState>, class Active, class Term,
+          class Finish>
 inline void gather_pairs(IndexRange range, const NeighbourList& list, Segment segment, double support,
                          std::span<const PairState> x, Active&& active, Term&& term, Finish&& finish) {
-  pair_batches<D, Together>(range, list, segment, support, x, active, term, finish);
+  pair_batches<D, Together, StateFields>(range, list, segment, support, x, active, term, finish);
 }
 
 // dW(r)/r, the factor that turns x_ij into ∇_i W_ij. Coincident particles (r = 0, x_ij = 0)

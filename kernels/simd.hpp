@@ -72,13 +72,16 @@ inline Batch gather(const double* base, const std::uint32_t* index, int stride) 
 #endif
 }
 
-// Records of 4 doubles, one per particle: fields f of records[index[l]] for the 8 lanes, as 4
-// batches. With AVX-512 each lane's record is one 32-byte load and the 8 loads are transposed in
+// Records of N ≥ 4 doubles, one per particle: the first 4 fields f of records[index[l]] for the 8
+// lanes, as 4 batches (all of a record of 4; the leading fields of a longer one, which is all a
+// loop may need of it). With AVX-512 each lane's record is one 32-byte load and the 8 loads are transposed in
 // registers (8 loads and 12 shuffles, against 4 hardware gathers of 8 loads each); otherwise lane
 // by lane. Either way each batch holds exactly the stored doubles. The shuffles take their
 // zero-masked forms with every lane kept (`all`): the plain ones start from an undefined
 // register, which GCC 12 reports as (maybe-)uninitialized wherever they are inlined.
-inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records, const std::uint32_t* index) {
+template <std::size_t N>
+inline std::array<Batch, 4> gather_first_four(const std::array<double, N>* records, const std::uint32_t* index) {
+  static_assert(N >= 4);
 #if defined(__AVX512F__)
   constexpr __mmask8 all = 0xFF;
   const auto pair_of = [&](int a, int b) {  // records index[a] and index[b] in the low and high halves
@@ -97,6 +100,10 @@ inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records,
   for (std::size_t f = 0; f < 4; ++f) fields[f] = Batch([&](auto l) { return records[index[l]][f]; });
   return fields;
 #endif
+}
+
+inline std::array<Batch, 4> gather_records(const std::array<double, 4>* records, const std::uint32_t* index) {
+  return gather_first_four(records, index);
 }
 
 // The same for records of 8 doubles: one 64-byte load a lane, transposed in 24 shuffles.

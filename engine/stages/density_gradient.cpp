@@ -58,13 +58,15 @@ void density_gradient(IndexRange range, const NeighbourList& list, const Kernel&
                       std::span<const PairState> state, std::span<Vec<D>> gradient) {
   static constexpr auto lower = lower_triangle<D>();
   using Entries = std::make_index_sequence<lower.size()>;
-  gather_pairs<D>(
+  using F = PairStateField<D>;
+  // x, V and the diffused density: the record's leading fields.
+  gather_pairs<D, 2, F::diffused_density + 1>(
       range, list, Segment::FluidNear, W.support(), state, [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
         const Batch weight = p.volume_j * gradient_factor(W, p);  // V_j F
         // Σ V_j (ρ_j − ρ_i) F x_ij (of the density δ-SPH diffuses), and the lower triangle of −Σ V_j F x_ij x_ijᵀ.
         return [&]<std::size_t... k>(std::index_sequence<k...>) {
-          return std::tuple{(weight * (p.diffused_density_j - state[p.i][D + 3])) * p.xij,
+          return std::tuple{(weight * (p.diffused_density_j - state[p.i][F::diffused_density])) * p.xij,
                             ((-weight * p.xij[lower[k].second]) * p.xij[lower[k].first])...};
         }(Entries{});
       },

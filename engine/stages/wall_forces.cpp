@@ -21,11 +21,11 @@ void wall_forces(IndexRange range, const NeighbourList& list, const Kernel& W,
       [&](std::size_t i) { return kind[i] == Kind::Fluid; },
       [&](const Pairs<D>& p) {
         const std::size_t i = p.i;
-        const double density_i = state[i][D + 1];
+        const double density_i = state[i][PairStateField<D>::density];
         const Batch F = gradient_factor(W, p), mass_j = p.mass_j, density_j = p.density_j;
         const Batch push_only_j = kernels::positive_part(p.pressure_over_density2_j);
         BatchVec<D> pressure_acceleration =
-            pressure_term(mass_j, std::max(state[i][D + 2], 0.0), push_only_j, F) * p.xij;
+            pressure_term(mass_j, std::max(state[i][PairStateField<D>::pressure_over_density2], 0.0), push_only_j, F) * p.xij;
         if (friction.alpha > 0)
           pressure_acceleration += artificial_viscosity_term(mass_j, friction.alpha, friction.c0, friction.h,
                                                              BatchVec<D>(velocity[i]).dot(p.xij), p.r2, density_i,

@@ -70,14 +70,18 @@ TEST_CASE("simd: gather_records transposes records[index[l]] into one batch per 
     for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
 }
 
-TEST_CASE("simd: gather_records of 8 doubles transposes records[index[l]] into one batch per field") {
+TEST_CASE("simd: gather_records of 8 doubles transposes records[index[l]] into one batch per field, gather_first_four its first four") {
   std::vector<std::array<double, 8>> records(20);
   for (std::size_t n = 0; n < records.size(); ++n)
     for (std::size_t f = 0; f < 8; ++f) records[n][f] = static_cast<double>(10 * n + f) + 0.25;
   const std::array<std::uint32_t, 8> index{19, 0, 7, 7, 3, 12, 1, 18};
   const auto fields = sph::kernels::gather_records(records.data(), index.data());
+  const auto leading = sph::kernels::gather_first_four(records.data(), index.data());
   for (std::size_t f = 0; f < 8; ++f)
-    for (std::size_t l = 0; l < 8; ++l) CHECK(fields[f][l] == records[index[l]][f]);
+    for (std::size_t l = 0; l < 8; ++l) {
+      CHECK(fields[f][l] == records[index[l]][f]);
+      if (f < 4) CHECK(leading[f][l] == records[index[l]][f]);
+    }
 }
 
 TEST_CASE("simd: store_kept writes the kept lanes' index and value in lane order, for every mask") {

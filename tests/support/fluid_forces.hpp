@@ -31,8 +31,9 @@ void fluid_forces(const engine::NeighbourList& list, const Kernel& W, const engi
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < D; ++d)
       x[i][d] = state[i][d], v[i][d] = motion[i][d], gradient[i][d] = density_gradient.empty() ? 0.0 : density_gradient[i][d];
-    mass[i] = state[i][D], density[i] = state[i][D + 1], p_rho2[i] = state[i][D + 2];
-    mean[i] = density[i] - state[i][D + 3];  // ρ̄, so that the packed ρ − ρ̄ is the record's diffused density
+    using F = PairStateField<D>;
+    mass[i] = state[i][F::mass], density[i] = state[i][F::density], p_rho2[i] = state[i][F::pressure_over_density2];
+    mean[i] = density[i] - state[i][F::diffused_density];  // ρ̄, so that the packed ρ − ρ̄ is the record's diffused density
   }
   ClusterList clusters;
   build_cluster_list<D>(x, kind, 0.5 * W.support(), W.support(), clusters);  // any edge gives every pair
