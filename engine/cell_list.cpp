@@ -68,7 +68,7 @@ void CellListSearch<D>::do_neighbours(std::size_t i, double radius, Among among,
   const kernels::Batch lane([](auto l) { return static_cast<double>(l); });
   // Room for every candidate of the strip and a batch more first, then each batch's kept lanes
   // stored at once (kernels::store_kept), the vector cut back to what was kept at the end: a
-  // push_back a neighbour behind a branch on each kept lane took 40% longer (perf/RESULTS.md).
+  // push_back a neighbour behind a branch on each kept lane took 2.4 times as long (perf/RESULTS.md).
   const double self = rank_[i];  // i's own place in sorted_, which a query leaves out
   auto scan = [&](std::uint32_t first, std::uint32_t last) {
     const std::size_t size = out.size();

@@ -74,7 +74,8 @@ void pack_pair_state(IndexRange range, std::span<const Vec<D>> position, std::sp
     for (int d = 0; d < D; ++d) record[static_cast<std::size_t>(d)] = position[i][d];
     record[F::volume] = mass[i] / density[i];
     record[F::diffused_density] = density_mean.empty() ? density[i] : density[i] - density_mean[i];
-    record[F::mass] = mass[i], record[F::density] = density[i], record[F::pressure_over_density2] = pressure_over_density2[i];
+    record[F::mass] = mass[i], record[F::density] = density[i];
+    record[F::pressure_over_density2] = pressure_over_density2[i];
     out[i] = record;
   }
 }
@@ -248,8 +249,9 @@ template <int D, int Together, std::size_t StateFields, class Positions, class A
         } else if constexpr (with_state) {
           const auto fields = kernels::gather_records(x.data(), p.j.data());
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];
-          p.volume_j = fields[F::volume], p.diffused_density_j = fields[F::diffused_density], p.mass_j = fields[F::mass],
-          p.density_j = fields[F::density], p.pressure_over_density2_j = fields[F::pressure_over_density2];
+          p.volume_j = fields[F::volume], p.diffused_density_j = fields[F::diffused_density];
+          p.mass_j = fields[F::mass], p.density_j = fields[F::density];
+          p.pressure_over_density2_j = fields[F::pressure_over_density2];
         } else if constexpr (records) {
           const auto fields = kernels::gather_records(x.data(), p.j.data());
           for (int d = 0; d < D; ++d) p.xij[d] = xi[d] - fields[static_cast<std::size_t>(d)];

@@ -73,10 +73,10 @@ inline Batch gather(const double* base, const std::uint32_t* index, int stride) 
 }
 
 // Records of N ≥ 4 doubles, one per particle: the first 4 fields f of records[index[l]] for the 8
-// lanes, as 4 batches (all of a record of 4; the leading fields of a longer one, which is all a
-// loop may need of it). With AVX-512 each lane's record is one 32-byte load and the 8 loads are transposed in
-// registers (8 loads and 12 shuffles, against 4 hardware gathers of 8 loads each); otherwise lane
-// by lane. Either way each batch holds exactly the stored doubles. The shuffles take their
+// lanes, as 4 batches (all of a record of 4; the leading fields of a longer one, where a loop
+// reads no other). With AVX-512 each lane's 4 fields are one 32-byte load and the 8 loads are
+// transposed in registers (8 loads and 12 shuffles, against 4 hardware gathers of 8 loads each);
+// otherwise lane by lane. Either way each batch holds exactly the stored doubles. The shuffles take their
 // zero-masked forms with every lane kept (`all`): the plain ones start from an undefined
 // register, which GCC 12 reports as (maybe-)uninitialized wherever they are inlined.
 template <std::size_t N>
@@ -177,7 +177,8 @@ inline int store_kept(const BatchMask& keep, const std::uint32_t* index, const B
   const __m512i kept_index = _mm512_maskz_compress_epi64(bits, indices);
   const __m512i kept_value = _mm512_castpd_si512(_mm512_maskz_compress_pd(bits, static_cast<__m512d>(value)));
   // Records 0–3 and 4–7: index and value of each lane side by side.
-  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0);
+  const __m512i second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
   _mm512_storeu_si512(out, _mm512_permutex2var_epi64(kept_index, first, kept_value));
   _mm512_storeu_si512(out + 4, _mm512_permutex2var_epi64(kept_index, second, kept_value));
   return __builtin_popcount(bits);
