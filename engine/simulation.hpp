@@ -117,7 +117,7 @@ class Simulation {
   FixedPointSum<D> cohesion_sums_;
   FluidForceSums<D> fluid_force_sums_;
   AlignedVector<PositionMass> position_mass_;  // x and m packed for the loops that read only those
-  AlignedVector<PairState> pair_state_;        // x, m, ρ and p/ρ² packed for the gradient and force loops
+  AlignedVector<PairState> pair_state_;        // x, V, ρ_diffused, m, ρ, p/ρ² packed for the gradient and wall loops
   AlignedVector<PairMotion<D>> pair_motion_;   // v and ⟨∇ρ⟩ packed for Verlet's wall continuity
   bool pair_kernel_valid_ = false;
   TaskGraph graph_;

@@ -5,8 +5,8 @@
 // kernel is cut by a free surface or a wall, since L_i renormalises for the missing neighbours.
 // With ∇_i W_ij = F x_ij (x_ij = x_i − x_j, F = W'/r < 0), L_i = −Σ_j V_j F x_ij x_ijᵀ is
 // symmetric positive definite. A particle whose L_i is near singular (fewer than D independent
-// neighbours: splash) gets a zero gradient, so its diffusion falls back to the plain form. x, m
-// and ρ come packed (engine/pair_loop.hpp, PairState).
+// neighbours: splash) gets a zero gradient, so its diffusion falls back to the plain form. x, V
+// and the diffused density come packed, the leading fields of PairState (engine/pair_loop.hpp).
 #include <span>
 
 #include "engine/neighbour_list.hpp"
